@@ -1,0 +1,14 @@
+# fba_core: the shared model. Depends on nothing of ours (and on no third-party library).
+add_library(fba_core
+  fap_table.cpp
+  fapu.cpp
+  fap_file.cpp
+  file_io.cpp
+)
+target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
+
+# fba_render: face models, FAP-driven deformation, software rasterizer, picture metrics.
+# Depends on fba_core only, so the codec never links it.
+add_subdirectory(render)
+# fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries.
+add_subdirectory(video)

@@ -1,0 +1,7 @@
+#include "tools/commands.h"
+
+namespace fba::cli {
+
+void AddBenchCommand(CLI::App&) {}
+
+}  // namespace fba::cli
