@@ -1,0 +1,25 @@
+# Fuzz targets. Each target is one <name>_fuzzer.cpp defining LLVMFuzzerTestOneInput.
+#  - Always: a replayer <name>_replay (plain main) that ctest runs over corpus/<name>/ and
+#    crashers/<name>/, so the seeds and every past crash replay on each CI run.
+#  - With -DFBA_FUZZ=ON and clang: a libFuzzer binary <name>_fuzz (with ASan + UBSan).
+option(FBA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+function(fba_add_fuzz_target name)
+  set(libs ${ARGN})
+  add_executable(${name}_replay ${name}_fuzzer.cpp replay_main.cpp)
+  target_link_libraries(${name}_replay PRIVATE ${libs})
+  set(dirs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
+    list(APPEND dirs ${CMAKE_CURRENT_SOURCE_DIR}/crashers/${name})
+  endif()
+  add_test(NAME fuzz_replay.${name} COMMAND ${name}_replay ${dirs})
+  set_tests_properties(fuzz_replay.${name} PROPERTIES TIMEOUT 300)
+  if(FBA_FUZZ)
+    add_executable(${name}_fuzz ${name}_fuzzer.cpp)
+    target_link_libraries(${name}_fuzz PRIVATE ${libs})
+    target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  endif()
+endfunction()
+
+fba_add_fuzz_target(fap_reader fba_core)
