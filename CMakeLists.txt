@@ -10,6 +10,11 @@ endif()
 
 option(FBA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FBA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FBA_FUZZ "Build libFuzzer targets (needs clang); implies FBA_SANITIZE" OFF)
+if(FBA_FUZZ)
+  set(FBA_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -2,7 +2,6 @@
 #  - Always: a replayer <name>_replay (plain main) that ctest runs over corpus/<name>/ and
 #    crashers/<name>/, so the seeds and every past crash replay on each CI run.
 #  - With -DFBA_FUZZ=ON and clang: a libFuzzer binary <name>_fuzz (with ASan + UBSan).
-option(FBA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 function(fba_add_fuzz_target name)
   set(libs ${ARGN})
@@ -17,8 +16,7 @@ function(fba_add_fuzz_target name)
   if(FBA_FUZZ)
     add_executable(${name}_fuzz ${name}_fuzzer.cpp)
     target_link_libraries(${name}_fuzz PRIVATE ${libs})
-    target_compile_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
   endif()
 endfunction()
 
