@@ -1,0 +1,143 @@
+#include "tools/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+namespace fba::cli {
+namespace {
+
+constexpr double kPanelW = 560, kPanelH = 420;
+constexpr double kLeft = 70, kRight = 180, kTop = 40, kBottom = 55;  // margins inside a panel
+constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+                                    "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939"};
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+// "Nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
+double TickStep(double span, int target) {
+  if (!(span > 0)) return 1;
+  const double raw = span / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (raw <= m * mag) return m * mag;
+  return 10 * mag;
+}
+
+std::string TickLabel(double v, double step) {
+  char buf[32];
+  const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for (const PlotSeries& s : panel.series)
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      xmin = std::min(xmin, s.x[i]);
+      xmax = std::max(xmax, s.x[i]);
+      ymin = std::min(ymin, s.y[i]);
+      ymax = std::max(ymax, s.y[i]);
+    }
+  if (!std::isfinite(xmin)) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  if (xmax - xmin < 1e-9) xmax = xmin + 1;
+  if (ymax - ymin < 1e-9) ymax = ymin + 1;
+  const double xstep = TickStep(xmax - xmin, 6), ystep = TickStep(ymax - ymin, 6);
+  xmin = std::floor(xmin / xstep) * xstep;
+  xmax = std::ceil(xmax / xstep) * xstep;
+  ymin = std::floor(ymin / ystep) * ystep;
+  ymax = std::ceil(ymax / ystep) * ystep;
+
+  const double pw = kPanelW - kLeft - kRight, ph = kPanelH - kTop - kBottom;
+  auto px = [&](double x) { return ox + kLeft + (x - xmin) / (xmax - xmin) * pw; };
+  auto py = [&](double y) { return kTop + ph - (y - ymin) / (ymax - ymin) * ph; };
+
+  svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='22' text-anchor='middle' font-size='15' "
+      << "font-weight='bold'>" << Escape(panel.title) << "</text>\n";
+  svg << "<rect x='" << Num(ox + kLeft) << "' y='" << Num(kTop) << "' width='" << Num(pw) << "' height='"
+      << Num(ph) << "' fill='none' stroke='#333'/>\n";
+  for (double t = xmin; t <= xmax + xstep * 1e-6; t += xstep) {
+    svg << "<line x1='" << Num(px(t)) << "' y1='" << Num(kTop) << "' x2='" << Num(px(t)) << "' y2='"
+        << Num(kTop + ph) << "' stroke='#ddd'/>\n";
+    svg << "<text x='" << Num(px(t)) << "' y='" << Num(kTop + ph + 16) << "' text-anchor='middle' "
+        << "font-size='11'>" << TickLabel(t, xstep) << "</text>\n";
+  }
+  for (double t = ymin; t <= ymax + ystep * 1e-6; t += ystep) {
+    svg << "<line x1='" << Num(ox + kLeft) << "' y1='" << Num(py(t)) << "' x2='" << Num(ox + kLeft + pw)
+        << "' y2='" << Num(py(t)) << "' stroke='#ddd'/>\n";
+    svg << "<text x='" << Num(ox + kLeft - 6) << "' y='" << Num(py(t) + 4) << "' text-anchor='end' "
+        << "font-size='11'>" << TickLabel(t, ystep) << "</text>\n";
+  }
+  svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='" << Num(kPanelH - 12)
+      << "' text-anchor='middle' font-size='13'>" << Escape(panel.x_label) << "</text>\n";
+  svg << "<text transform='translate(" << Num(ox + 18) << "," << Num(kTop + ph / 2)
+      << ") rotate(-90)' text-anchor='middle' font-size='13'>" << Escape(panel.y_label) << "</text>\n";
+
+  for (size_t si = 0; si < panel.series.size(); ++si) {
+    const PlotSeries& s = panel.series[si];
+    const char* colour = kPalette[si % std::size(kPalette)];
+    std::string points;
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      points += Num(px(s.x[i])) + "," + Num(py(s.y[i])) + " ";
+      if (s.markers_only)
+        svg << "<rect x='" << Num(px(s.x[i]) - 4) << "' y='" << Num(py(s.y[i]) - 4)
+            << "' width='8' height='8' fill='" << colour << "'/>\n";
+      else
+        svg << "<circle cx='" << Num(px(s.x[i])) << "' cy='" << Num(py(s.y[i])) << "' r='2.5' fill='" << colour
+            << "'/>\n";
+    }
+    if (!s.markers_only && !points.empty())
+      svg << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
+          << (s.dashed ? " stroke-dasharray='5,3'" : "") << " points='" << points << "'/>\n";
+    const double ly = kTop + 8 + 16 * static_cast<double>(si);
+    const double lx = ox + kLeft + pw + 12;
+    if (s.markers_only)
+      svg << "<rect x='" << Num(lx + 6) << "' y='" << Num(ly - 4) << "' width='8' height='8' fill='" << colour
+          << "'/>\n";
+    else
+      svg << "<line x1='" << Num(lx) << "' y1='" << Num(ly) << "' x2='" << Num(lx + 20) << "' y2='" << Num(ly)
+          << "' stroke='" << colour << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='5,3'" : "")
+          << "/>\n";
+    svg << "<text x='" << Num(lx + 25) << "' y='" << Num(ly + 4) << "' font-size='11'>" << Escape(s.label)
+        << "</text>\n";
+  }
+}
+
+}  // namespace
+
+std::string RenderSvgPlot(const std::vector<PlotPanel>& panels) {
+  std::ostringstream svg;
+  const double width = kPanelW * static_cast<double>(std::max<size_t>(1, panels.size()));
+  svg << "<?xml version='1.0' encoding='UTF-8'?>\n"
+      << "<svg xmlns='http://www.w3.org/2000/svg' width='" << Num(width) << "' height='" << Num(kPanelH)
+      << "' viewBox='0 0 " << Num(width) << " " << Num(kPanelH) << "' font-family='sans-serif'>\n"
+      << "<rect width='100%' height='100%' fill='white'/>\n";
+  for (size_t i = 0; i < panels.size(); ++i) RenderPanel(svg, panels[i], kPanelW * static_cast<double>(i));
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+}  // namespace fba::cli
