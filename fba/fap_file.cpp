@@ -1,11 +1,491 @@
+// .fap text reader and writer (fba-bitstream.md §8.1). The reader is deliberately tolerant of
+// the quirks of real producers (see the corpus notes in /work/shared/corpus/SOURCES.md, which
+// tests use but the product never reads) and strict about anything it cannot interpret: every
+// failure is one line "file:line: expected ..., found ...".
+//
+// Memory is bounded by the text, never by what the text claims: lines are scanned in place,
+// tokens are never collected into containers, and the header's frame count is only a hint.
 #include "fba/fap_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <system_error>
 
 #include "fba/file_io.h"
 
 namespace fba {
+namespace {
 
-Result<FapReadResult> ReadFapText(std::string_view, const FapReadOptions& options) {
-  return Unsupported(options.source_name + ": .fap reading not implemented yet");
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+// Greta writes a 69th mask entry (its FAP array has a null FAP 0 and it prints indices
+// 1..69). In the corpus the extra entry is the last one: Greta's eyelid files set entries
+// 19-22 to values 626 626 133 133, which only make sense as FAP 19-22 (top lids, then
+// bottom lids), and the lip values of "AU Interpolation_2" pair up as left/right FAPs only
+// when entry k is FAP k.
+constexpr int kGretaMaskEntries = kNumFaps + 1;
+constexpr int kVisemeFields = 4;
+constexpr int kExpressionFields = 6;
+// Beyond this the header is not a frame rate but garbage; MPEG-4's frame_rate field tops
+// out at 255 anyway.
+constexpr double kMaxFps = 1000.0;
+constexpr int64_t kMaxDeclaredFrames = std::numeric_limits<int32_t>::max();
+// A frame needs at least a 68-entry mask line (136 bytes) and a value line; reserving more
+// frames than the text could hold would let a header claim memory.
+constexpr size_t kMinBytesPerFrame = 2 * kNumFaps + 2;
+
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && IsBlank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && IsBlank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+// A token as it may appear inside a one-line message: bounded length, no control bytes.
+std::string Quote(std::string_view token) {
+  constexpr size_t kMaxShown = 40;
+  std::string out = "'";
+  for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  if (token.size() > kMaxShown) out += "...";
+  return out + "'";
+}
+
+// Whitespace-separated tokens of one line, produced one at a time.
+class Tokens {
+ public:
+  explicit Tokens(std::string_view line) : rest_(line) {}
+  bool Next(std::string_view& token) {
+    while (!rest_.empty() && IsBlank(rest_.front())) rest_.remove_prefix(1);
+    if (rest_.empty()) return false;
+    size_t n = 0;
+    while (n < rest_.size() && !IsBlank(rest_[n])) ++n;
+    token = rest_.substr(0, n);
+    rest_.remove_prefix(n);
+    return true;
+  }
+  // Counts the remaining tokens without consuming them.
+  int64_t CountRemaining() const {
+    Tokens copy = *this;
+    std::string_view ignored;
+    int64_t n = 0;
+    while (copy.Next(ignored)) ++n;
+    return n;
+  }
+
+ private:
+  std::string_view rest_;
+};
+
+// The meaningful lines of the text: comments (first non-blank character '#') and blank lines
+// are skipped. Line ends may be LF, CRLF or a lone CR; numbering counts physical lines.
+class Lines {
+ public:
+  explicit Lines(std::string_view text) : text_(text) {}
+  bool Next(std::string_view& line, int64_t& number) {
+    while (pos_ < text_.size()) {
+      const size_t start = pos_;
+      while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+      std::string_view raw = text_.substr(start, pos_ - start);
+      if (pos_ < text_.size()) {
+        const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
+        pos_ += crlf ? 2 : 1;
+      }
+      ++physical_;
+      raw = Trim(raw);
+      if (raw.empty() || raw.front() == '#') continue;
+      line = raw;
+      number = physical_;
+      return true;
+    }
+    return false;
+  }
+  int64_t physical_lines() const { return physical_; }
+
+ private:
+  std::string_view text_;
+  size_t pos_ = 0;
+  int64_t physical_ = 0;
+};
+
+bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {
+  out_of_range = false;
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (end != token.data() + token.size()) return false;
+  if (ec == std::errc::result_out_of_range) out_of_range = true;
+  return ec == std::errc() || out_of_range;
+}
+
+bool ParseDouble(std::string_view token, double& value) {
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
+}
+
+bool IsMaskEntry(std::string_view token) { return token == "0" || token == "1"; }
+
+// A first data line made of 0/1 entries only is a mask line of a headerless file (a header
+// always has a version such as 2.1 and a frame rate). Short such lines are still masks, so
+// that they get the "mask too short" error rather than a confusing header error.
+bool LooksLikeMaskLine(std::string_view line) {
+  Tokens tokens(line);
+  std::string_view token;
+  int64_t n = 0;
+  while (tokens.Next(token)) {
+    if (!IsMaskEntry(token)) return false;
+    ++n;
+  }
+  return n > 4;
+}
+
+struct ValueCounts {
+  int low_level = 0;
+  bool viseme = false;
+  bool expression = false;
+  bool greta_extra = false;  // the 69th mask entry was 1: one trailing value to drop
+  int64_t full() const {
+    return low_level + (viseme ? kVisemeFields : 0) + (expression ? kExpressionFields : 0) + (greta_extra ? 1 : 0);
+  }
+};
+
+class FapParser {
+ public:
+  FapParser(std::string_view text, const FapReadOptions& options) : text_(text), options_(options) {}
+
+  Result<FapReadResult> Run() {
+    if (!(options_.headerless_fps > 0 && options_.headerless_fps <= kMaxFps)) {
+      return InvalidArgument(options_.source_name + ": headerless frame rate must be in (0, 1000], got " +
+                             std::to_string(options_.headerless_fps));
+    }
+    if (text_.substr(0, kUtf8Bom.size()) == kUtf8Bom) text_.remove_prefix(kUtf8Bom.size());
+    Lines lines(text_);
+    std::string_view line;
+    int64_t number = 0;
+    if (!lines.Next(line, number)) {
+      return Error(std::max<int64_t>(lines.physical_lines(), 1),
+                   "expected a header 'version name fps nframes' or a mask line, found end of file");
+    }
+    bool have_pending = true;  // `line` already holds the first mask line candidate
+    if (LooksLikeMaskLine(line)) {
+      StartHeaderless(number);
+    } else if (Tokens(line).CountRemaining() == 1) {
+      FBA_RETURN_IF_ERROR(ReadMessageLabel(line, number));
+      have_pending = false;
+    } else {
+      FBA_RETURN_IF_ERROR(ParseHeader(line, number));
+      have_pending = false;
+    }
+    header_line_ = number;
+    result_.track.frames.reserve(static_cast<size_t>(
+        std::min<int64_t>(result_.declared_frames, static_cast<int64_t>(text_.size() / kMinBytesPerFrame) + 1)));
+
+    for (;;) {
+      if (!have_pending && !lines.Next(line, number)) break;
+      have_pending = false;
+      FapFrame frame;
+      ValueCounts counts;
+      const int64_t mask_line = number;
+      FBA_RETURN_IF_ERROR(ParseMask(line, number, frame.mask, counts));
+      if (!lines.Next(line, number)) {
+        return Error(mask_line, "expected a value line after this mask line, found end of file");
+      }
+      FBA_RETURN_IF_ERROR(ParseValues(line, number, mask_line, counts, frame));
+      result_.track.frames.push_back(frame);
+    }
+    return Finish();
+  }
+
+ private:
+  std::string Where(int64_t line) const { return options_.source_name + ":" + std::to_string(line) + ": "; }
+  Status Error(int64_t line, const std::string& what) const { return ParseError(Where(line) + what); }
+  void Warn(int64_t line, const std::string& what) { result_.warnings.push_back(Where(line) + what); }
+  void WarnOnce(bool& warned, int64_t line, const std::string& what) {
+    if (warned) return;
+    warned = true;
+    Warn(line, what);
+  }
+
+  void StartHeaderless(int64_t line) {
+    result_.headerless = true;
+    result_.track.name.clear();
+    result_.track.fps = options_.headerless_fps;
+    std::array<char, 32> buf{};
+    const auto fps_end = std::to_chars(buf.data(), buf.data() + buf.size(), options_.headerless_fps).ptr;
+    Warn(line, "no header line (a headerless FAP message); reading it at " +
+                   std::string(buf.data(), fps_end) + " fps");
+  }
+
+  // SEMAINE's FAP messages for Greta's realtime player may begin with a line holding one
+  // integer: the player takes the first line of a message as its label (the animation id it
+  // groups frames by) and reads mask/value pairs after it (SEMAINE-3.1 @ 7e21c23b,
+  // RealtimePlayer FramesManager::AddFAPFrame). The label becomes the track's name.
+  Status ReadMessageLabel(std::string_view line, int64_t number) {
+    int64_t label = 0;
+    bool out_of_range = false;
+    if (!ParseInt64(line, label, out_of_range) || out_of_range) {
+      return Error(number, "expected a header 'version name fps nframes', a mask line or a message label, found " +
+                               Quote(line));
+    }
+    StartHeaderless(number);
+    result_.track.name = std::string(line);
+    Warn(number, "lone integer " + std::string(line) + " taken as the message label (track name)");
+    return Status::Ok();
+  }
+
+  Status ParseHeader(std::string_view line, int64_t number) {
+    // version = first token, fps and nframes = last two tokens, name = everything between
+    // (names contain spaces and Windows paths).
+    const std::string header_form = "expected a header 'version name fps nframes', found ";
+    Tokens tokens(line);
+    std::string_view version;
+    if (!tokens.Next(version) || tokens.CountRemaining() < 2) return Error(number, header_form + Quote(line));
+    size_t end = line.size();
+    auto last_token = [&]() {
+      const size_t stop = end;
+      while (end > 0 && !IsBlank(line[end - 1])) --end;
+      std::string_view token = line.substr(end, stop - end);
+      while (end > 0 && IsBlank(line[end - 1])) --end;
+      return token;
+    };
+    const std::string_view frames_token = last_token();
+    const std::string_view fps_token = last_token();
+    const size_t name_begin = static_cast<size_t>(version.data() + version.size() - line.data());
+    const std::string_view name = end > name_begin ? Trim(line.substr(name_begin, end - name_begin)) : "";
+
+    double version_number = 0;
+    if (!ParseDouble(version, version_number)) {
+      return Error(number, "expected a version number such as 2.1 as the first header field, found " + Quote(version));
+    }
+    double fps = 0;
+    if (!ParseDouble(fps_token, fps) || !(fps > 0 && fps <= kMaxFps)) {
+      return Error(number, "expected a frame rate in (0, 1000] as the header's fps, found " + Quote(fps_token));
+    }
+    int64_t declared = 0;
+    bool out_of_range = false;
+    if (!ParseInt64(frames_token, declared, out_of_range) || out_of_range || declared < 0 ||
+        declared > kMaxDeclaredFrames) {
+      return Error(number, "expected a frame count 0.." + std::to_string(kMaxDeclaredFrames) +
+                               " as the header's nframes, found " + Quote(frames_token));
+    }
+    // 2.0 and 2.1 are what real producers write; 2.2 is what the reference encoder expects.
+    if (version != "2.0" && version != "2.1" && version != "2.2") {
+      Warn(number, "unknown .fap version " + Quote(version) + " (known: 2.0, 2.1, 2.2); reading it as 2.1");
+    }
+    result_.track.version = std::string(version);
+    result_.track.name = std::string(name);
+    result_.track.fps = fps;
+    result_.declared_frames = declared;
+    return Status::Ok();
+  }
+
+  Status ParseMask(std::string_view line, int64_t number, FapMask& mask, ValueCounts& counts) {
+    Tokens tokens(line);
+    std::string_view token;
+    int64_t index = 0;
+    while (tokens.Next(token)) {
+      ++index;
+      if (index > kGretaMaskEntries) break;
+      if (!IsMaskEntry(token)) {
+        return Error(number, "expected mask entry " + std::to_string(index) + " to be 0 or 1, found " + Quote(token));
+      }
+      if (token == "0") continue;
+      if (index == kGretaMaskEntries) {
+        counts.greta_extra = true;
+      } else if (index == 1) {
+        counts.viseme = true;
+      } else if (index == 2) {
+        counts.expression = true;
+      } else {
+        ++counts.low_level;
+      }
+      if (index <= kNumFaps) mask.set(static_cast<size_t>(index - 1));
+    }
+    if (index > kGretaMaskEntries) index += tokens.CountRemaining();
+    if (index != kNumFaps && index != kGretaMaskEntries) {
+      return Error(number, "expected a mask line of " + std::to_string(kNumFaps) + " entries (0 or 1), found " +
+                               std::to_string(index) + (index == 1 ? " entry" : " entries"));
+    }
+    if (index == kGretaMaskEntries) {
+      WarnOnce(warned_greta_mask_, number,
+               "69-entry mask line (Greta writes a null 69th entry); entry 69 ignored");
+    }
+    if (counts.greta_extra) {
+      WarnOnce(warned_greta_extra_, number, "mask entry 69 is 1; its value will be dropped");
+    }
+    return Status::Ok();
+  }
+
+  // One FAP value in FAP units: an integer, or a float rounded to the nearest integer.
+  Status ParseValue(std::string_view token, int64_t number, const std::string& what, int32_t& out) {
+    int64_t integer = 0;
+    bool out_of_range = false;
+    double real = 0;
+    if (ParseInt64(token, integer, out_of_range)) {
+      if (out_of_range || integer < std::numeric_limits<int32_t>::min() ||
+          integer > std::numeric_limits<int32_t>::max()) {
+        return Error(number, "expected " + what + " within int32, found " + Quote(token));
+      }
+      out = static_cast<int32_t>(integer);
+      return Status::Ok();
+    }
+    if (!ParseDouble(token, real)) return Error(number, "expected an integer for " + what + ", found " + Quote(token));
+    const double rounded = std::round(real);
+    if (rounded < std::numeric_limits<int32_t>::min() || rounded > std::numeric_limits<int32_t>::max()) {
+      return Error(number, "expected " + what + " within int32, found " + Quote(token));
+    }
+    WarnOnce(warned_float_, number, "non-integer value " + Quote(token) + " (" + what +
+                                        ") rounded to the nearest integer; further ones are rounded silently");
+    out = static_cast<int32_t>(rounded);
+    return Status::Ok();
+  }
+
+  Status ParseField(Tokens& tokens, int64_t number, const std::string& what, int lo, int hi, int& out) {
+    std::string_view token;
+    tokens.Next(token);  // the count was checked before
+    int32_t value = 0;
+    FBA_RETURN_IF_ERROR(ParseValue(token, number, what, value));
+    if (value < lo || value > hi) {
+      return Error(number, "expected " + what + " in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                               ", found " + Quote(token));
+    }
+    out = value;
+    return Status::Ok();
+  }
+
+  Status ParseViseme(Tokens& tokens, int64_t number, bool one_value, VisemeParams& v) {
+    if (one_value) {
+      // Greta's single value is the viseme itself; show it fully (blend 63 weights select1).
+      FBA_RETURN_IF_ERROR(ParseField(tokens, number, "the viseme (FAP 1, one-value form)", 0, kNumVisemes - 1,
+                                     v.select1));
+      v.blend = 63;
+      return Status::Ok();
+    }
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "viseme_select1 (FAP 1)", 0, kNumVisemes - 1, v.select1));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "viseme_select2 (FAP 1)", 0, kNumVisemes - 1, v.select2));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "viseme_blend (FAP 1)", 0, 63, v.blend));
+    return ParseField(tokens, number, "viseme_def (FAP 1)", 0, 1, v.def);
+  }
+
+  Status ParseExpression(Tokens& tokens, int64_t number, bool one_value, ExpressionParams& e) {
+    if (one_value) {
+      // Greta's single value is the expression itself, at full intensity.
+      FBA_RETURN_IF_ERROR(ParseField(tokens, number, "the expression (FAP 2, one-value form)", 0,
+                                     kNumExpressions - 1, e.select1));
+      e.intensity1 = 63;
+      return Status::Ok();
+    }
+    const int last = kNumExpressions - 1;
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "expression_select1 (FAP 2)", 0, last, e.select1));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "expression_intensity1 (FAP 2)", 0, 63, e.intensity1));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "expression_select2 (FAP 2)", 0, last, e.select2));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "expression_intensity2 (FAP 2)", 0, 63, e.intensity2));
+    FBA_RETURN_IF_ERROR(ParseField(tokens, number, "init_face (FAP 2)", 0, 1, e.init_face));
+    return ParseField(tokens, number, "expression_def (FAP 2)", 0, 1, e.def);
+  }
+
+  Status ParseValues(std::string_view line, int64_t number, int64_t mask_line, const ValueCounts& counts,
+                     FapFrame& frame) {
+    Tokens tokens(line);
+    std::string_view token;
+    tokens.Next(token);  // a meaningful line has at least one token
+    bool out_of_range = false;
+    if (!ParseInt64(token, frame.frame_number, out_of_range) || out_of_range) {
+      return Error(number, "expected an integer frame number at the start of the value line, found " + Quote(token));
+    }
+    // Greta writes FAP 1 and 2 as one plain value each instead of 4 and 6 fields; the value
+    // count tells the forms apart (the shortfalls 3, 5 and 8 are distinct).
+    const int64_t found = tokens.CountRemaining();
+    const int64_t full = counts.full();
+    const int64_t shortfall = full - found;
+    const bool viseme_one = counts.viseme && (shortfall == kVisemeFields - 1 ||
+                                              shortfall == kVisemeFields + kExpressionFields - 2);
+    const bool expression_one = counts.expression && (shortfall == kExpressionFields - 1 ||
+                                                      shortfall == kVisemeFields + kExpressionFields - 2);
+    const int64_t expected = full - (viseme_one ? kVisemeFields - 1 : 0) - (expression_one ? kExpressionFields - 1 : 0);
+    if (found != expected) {
+      return Error(number, "expected " + std::to_string(full) + " values after frame number " +
+                               std::to_string(frame.frame_number) + " for the mask on line " +
+                               std::to_string(mask_line) + ", found " + std::to_string(found));
+    }
+    if (viseme_one || expression_one) {
+      WarnOnce(warned_one_value_, number,
+               "FAP 1/2 given as a single value (Greta's form) instead of 4/6 fields; taken as the "
+               "viseme/expression number at full weight");
+    }
+    if (counts.viseme) FBA_RETURN_IF_ERROR(ParseViseme(tokens, number, viseme_one, frame.viseme));
+    if (counts.expression) FBA_RETURN_IF_ERROR(ParseExpression(tokens, number, expression_one, frame.expression));
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+      if (!frame.has(fap)) continue;
+      tokens.Next(token);
+      int32_t value = 0;
+      FBA_RETURN_IF_ERROR(
+          ParseValue(token, number, "FAP " + std::to_string(fap) + " (" + std::string(Fap(fap).name) + ")", value));
+      frame.values[static_cast<size_t>(fap - 1)] = value;
+    }
+    if (counts.greta_extra) {
+      tokens.Next(token);
+      int32_t ignored = 0;
+      FBA_RETURN_IF_ERROR(ParseValue(token, number, "the value of mask entry 69", ignored));
+    }
+    return Status::Ok();
+  }
+
+  Result<FapReadResult> Finish() {
+    const auto present = static_cast<int64_t>(result_.track.frames.size());
+    if (present == 0 && (result_.headerless || result_.declared_frames > 0)) {
+      return Error(header_line_, (result_.headerless ? std::string("expected mask and value lines")
+                                                     : "header declares " + std::to_string(result_.declared_frames) +
+                                                           " frames; expected mask and value lines") +
+                                     ", found end of file");
+    }
+    if (!result_.headerless && present != result_.declared_frames) {
+      Warn(header_line_, "header declares " + std::to_string(result_.declared_frames) + " frames, the file has " +
+                             std::to_string(present) + "; keeping the " + std::to_string(present) + " present");
+    }
+    return std::move(result_);
+  }
+
+  std::string_view text_;
+  const FapReadOptions& options_;
+  FapReadResult result_;
+  int64_t header_line_ = 1;
+  bool warned_greta_mask_ = false;
+  bool warned_greta_extra_ = false;
+  bool warned_float_ = false;
+  bool warned_one_value_ = false;
+};
+
+// The writer's name must read back as the same name: it sits between the version and the
+// fps, so only line breaks (which would end the header) and outer blanks cannot survive.
+std::string HeaderName(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return std::string(Trim(out));
+}
+
+void AppendInt(std::string& out, int64_t value) {
+  std::array<char, 24> buf{};
+  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
+  out.append(buf.data(), end);
+}
+
+}  // namespace
+
+Result<FapReadResult> ReadFapText(std::string_view text, const FapReadOptions& options) {
+  return FapParser(text, options).Run();
 }
 
 Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions options) {
@@ -14,6 +494,44 @@ Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions option
   return ReadFapText(text, options);
 }
 
-std::string WriteFapText(const FapTrack&) { return {}; }
+std::string WriteFapText(const FapTrack& track) {
+  std::string out = "2.1 " + HeaderName(track.name) + " ";
+  // Shortest representation that parses back to the same double.
+  std::array<char, 32> buf{};
+  const auto fps_end = std::to_chars(buf.data(), buf.data() + buf.size(), track.fps).ptr;
+  out.append(buf.data(), fps_end);
+  out += ' ';
+  AppendInt(out, static_cast<int64_t>(track.frames.size()));
+  out += '\n';
+  out.reserve(out.size() + track.frames.size() * (2 * kNumFaps + 8 * kNumFaps));
+  for (const FapFrame& frame : track.frames) {
+    for (int fap = 1; fap <= kNumFaps; ++fap) {
+      if (fap > 1) out += ' ';
+      out += frame.has(fap) ? '1' : '0';
+    }
+    out += '\n';
+    AppendInt(out, frame.frame_number);
+    if (frame.has(1)) {
+      for (int v : {frame.viseme.select1, frame.viseme.select2, frame.viseme.blend, frame.viseme.def}) {
+        out += ' ';
+        AppendInt(out, v);
+      }
+    }
+    if (frame.has(2)) {
+      const ExpressionParams& e = frame.expression;
+      for (int v : {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def}) {
+        out += ' ';
+        AppendInt(out, v);
+      }
+    }
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+      if (!frame.has(fap)) continue;
+      out += ' ';
+      AppendInt(out, frame.value(fap));
+    }
+    out += '\n';
+  }
+  return out;
+}
 
 }  // namespace fba
