@@ -8,6 +8,19 @@ add_executable(fba ${FBA_CLI_SOURCES})
 target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fba_video CLI11::CLI11)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
 
+# tools/data/demo.fap is compiled into the binary (`fba demo` must run from any folder);
+# the .cpp is regenerated whenever the data file changes.
+set(FBA_EMBED_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/data/embed_file.cmake)
+set(FBA_DEMO_FAP_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_demo_fap.cpp)
+add_custom_command(
+  OUTPUT ${FBA_DEMO_FAP_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/demo.fap -DOUTPUT=${FBA_DEMO_FAP_CPP}
+          -DNAME=DemoFap -P ${FBA_EMBED_SCRIPT}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/demo.fap ${FBA_EMBED_SCRIPT}
+  COMMENT "Embedding tools/data/demo.fap"
+  VERBATIM)
+target_sources(fba PRIVATE ${FBA_DEMO_FAP_CPP})
+
 file(GLOB FBA_TOOL_SUBDIRS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(listfile ${FBA_TOOL_SUBDIRS})
   get_filename_component(subdir ${listfile} DIRECTORY)
