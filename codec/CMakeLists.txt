@@ -1,3 +1,9 @@
 # fba_codec -> fba_core only. Must never link FFmpeg, CLI11, synthesis or the rasterizer.
-add_library(fba_codec INTERFACE)
-target_link_libraries(fba_codec INTERFACE fba_core)
+add_library(fba_codec STATIC
+  bit_io.cpp
+  arith.cpp
+  syntax.cpp
+  prediction.cpp
+  plane_data.cpp
+)
+target_link_libraries(fba_codec PUBLIC fba_core)

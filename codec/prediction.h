@@ -1,0 +1,117 @@
+// Quantisation, ranges and closed-loop prediction (fba-bitstream.md §4.3, §5), shared by the
+// encoder and the decoder. Each value->symbol function has its symbol->value twin beside it;
+// both update the same reconstruction, so the encoder predicts exactly what the decoder sees.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "codec/syntax.h"
+#include "fba/fap_table.h"
+#include "fba/fap_track.h"
+#include "fba/status.h"
+
+namespace fba::codec {
+
+inline constexpr int kRangeDelta = 60;  // one min/max code step (§1.4)
+inline constexpr int kMaxFapQuant = 31;
+
+// §5.1 quantiser: identity for step 0; a dead zone of trunc(step/2), then rounding half up.
+inline int64_t Quantise(int64_t x, int64_t step) {
+  if (step == 0) return x;
+  const int64_t half = step / 2;
+  const int64_t mag = x < 0 ? -x : x;
+  const int64_t level = mag <= half ? 0 : (mag + half) / step;
+  return x < 0 ? -level : level;
+}
+inline int64_t Dequantise(int64_t level, int64_t step) { return step == 0 ? level : level * step; }
+
+// Step of low-level FAP `fap` (§5.2): QP_i * fap_quant (0 = lossless).
+inline int64_t FapStep(int fap, int fap_quant) { return static_cast<int64_t>(Fap(fap).qp) * fap_quant; }
+
+// Range code <-> magnitude in quantised units (§1.4): trunc(c * 60 / scaler), scaler =
+// fap_quant or 1 when fap_quant is 0.
+inline int RangeScaler(int fap_quant) { return fap_quant == 0 ? 1 : fap_quant; }
+inline int RangeFromCode(int code, int fap_quant) { return code * kRangeDelta / RangeScaler(fap_quant); }
+// Smallest code whose range reaches `magnitude` (>= 0), or -1 if even code 31 does not.
+int SmallestRangeCode(int64_t magnitude, int fap_quant);
+
+struct LevelRange {
+  int min = 0;
+  int max = 0;
+  int size() const { return max - min + 1; }
+  bool contains(int64_t level) const { return level >= min && level <= max; }
+};
+
+// The high-level alphabet bound M (§4.3): trunc((63 + trunc(q/2)) / q).
+inline int HighLevelBound(int fap_quant) { return (63 + fap_quant / 2) / fap_quant; }
+
+// D's range state (§5.4). At every intra plane, before the min/max sets are applied: if FAP 4's
+// intra range is 0/0 (always so at the first), the defaults of all FAPs 3..68 are reloaded,
+// scaled by the new fap_quant. M is recomputed whenever fap_quant != 0 and kept otherwise.
+class RangeState {
+ public:
+  RangeState() = default;
+  // Returns true if the defaults were reloaded.
+  bool BeginIntraPlane(int fap_quant);
+  void ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant);
+
+  const LevelRange& intra(int fap) const { return intra_[static_cast<size_t>(fap)]; }
+  const LevelRange& pred(int fap) const { return pred_[static_cast<size_t>(fap)]; }
+  int high_level_bound() const { return high_level_bound_; }
+
+ private:
+  std::array<LevelRange, kNumFaps + 1> intra_{};  // [FAP number]; all 0/0 before the first plane
+  std::array<LevelRange, kNumFaps + 1> pred_{};
+  int high_level_bound_ = 63;
+};
+
+// The seven high-level values of §4.3, in coding order k = 0..6.
+enum HighLevelIndex : int {
+  kVisemeSelect1 = 0,
+  kVisemeSelect2,
+  kVisemeBlend,
+  kExpressionSelect1,
+  kExpressionIntensity1,
+  kExpressionSelect2,
+  kExpressionIntensity2,
+  kNumHighLevel
+};
+const char* HighLevelName(int k);
+std::array<int, kNumHighLevel> HighLevelValues(const FapFrame& frame);
+void SetHighLevelValues(const std::array<int, kNumHighLevel>& v, FapFrame& frame);
+// Alphabet (symbol count) of value k in intra or P planes for bound M.
+int HighLevelAlphabet(int k, bool intra, int bound);
+
+// Symbols of one plane, as coded by the arithmetic coder.
+struct PlaneSymbols {
+  std::array<int, kNumHighLevel> high{};
+  HighLevelFlags flags;
+  std::array<int, kNumFaps + 1> low{};  // [FAP number]
+};
+
+// The reconstruction both sides keep (the closed-loop predictor). D holds a FAP's last value
+// while it is outside the mask (§5.5).
+struct Reconstruction {
+  std::array<int32_t, kNumFaps + 1> low{};  // [FAP number]
+  std::array<int, kNumHighLevel> high{};
+};
+
+// Low-level FAP: value -> symbol (encoder) and symbol -> value (decoder). On failure the
+// message says what did not fit (the caller adds frame and plane).
+Status LowLevelToSymbol(int fap, int64_t value, bool intra, const RangeState& ranges, int fap_quant,
+                        Reconstruction& recon, int& symbol);
+Status SymbolToLowLevel(int fap, int symbol, bool intra, const RangeState& ranges, int fap_quant,
+                        Reconstruction& recon);
+
+// The level a value would be coded with (no range check); used by the range chooser.
+int64_t LowLevelLevel(int fap, int64_t value, bool intra, int fap_quant, const Reconstruction& recon);
+// Advances `recon` as if `level` had been coded.
+Status ApplyLowLevelLevel(int fap, int64_t level, bool intra, int fap_quant, Reconstruction& recon);
+
+Status HighLevelToSymbol(int k, int value, bool intra, int bound, int fap_quant, Reconstruction& recon,
+                         int& symbol);
+Status SymbolToHighLevel(int k, int symbol, bool intra, int bound, int fap_quant, Reconstruction& recon);
+
+}  // namespace fba::codec
