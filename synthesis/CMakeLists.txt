@@ -1,3 +1,12 @@
-# fba_synthesis -> fba_core only.
-add_library(fba_synthesis INTERFACE)
-target_link_libraries(fba_synthesis INTERFACE fba_core)
+# fba_synthesis -> fba_core only: emotion profiles (Raouzaiou, Tsapatsoulis, Kollias), the
+# Whissell emotion wheel, keyframe timelines and FAP track synthesis.
+add_library(fba_synthesis STATIC
+  archetype_data.cpp
+  emotion_resolve.cpp
+  emotion_words.cpp
+  profile.cpp
+  synthesize.cpp
+  text_lines.cpp
+  timeline.cpp
+)
+target_link_libraries(fba_synthesis PUBLIC fba_core)

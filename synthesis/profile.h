@@ -1,0 +1,83 @@
+// Expression profiles (paper §3.3): a set of FAPs, each with a range of variation, which if
+// animated gives the impression of an expression. The six default profiles come from Table 3
+// through eqs. (1)/(2); users add their own (several per archetype) from a text file.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fba/status.h"
+#include "synthesis/archetype_data.h"
+
+namespace fba::synthesis {
+
+// A FAP's range of variation, in FAP units and the FAP's own sign (fba/fap_table.h).
+struct FapRange {
+  int fap = 0;
+  double low = 0;
+  double high = 0;
+  double mid() const { return 0.5 * (low + high); }
+  double length() const { return high - low; }
+  bool operator==(const FapRange&) const = default;
+};
+
+struct Profile {
+  std::string name;              // "anger" for a default, the user's name otherwise
+  int archetype = 0;             // 1..6; 0 for a derived profile that mixes two archetypes
+  double activation = 0;         // the activation its ranges stand for (Whissell scale)
+  std::string source;            // where it came from, for `fba profiles`
+  std::vector<FapRange> ranges;  // ascending FAP number, at most one per FAP
+
+  const FapRange* find(int fap) const;
+};
+
+// Table 3's statistic of a FAP converted to the FAP's sign convention.
+struct FapStatistic {
+  double mean = 0;
+  double stddev = 0;
+};
+
+// Converts a Table 3 feature statistic (the paper's f_i of Table 2) to the FAP's own sign.
+// Every row follows its FAP's positive direction except the eyelids, see profile.cpp.
+FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev);
+
+// Eqs. (1)/(2): [m - s, m + s] for a bidirectional FAP; [0, m + s] (m > 0) or [m - s, 0]
+// (m < 0) for a unidirectional one (fba::Fap(n).bidirectional).
+FapRange InitialRange(int fap, FapStatistic statistic);
+
+// The default profile of an archetype: every FAP with numbers in Table 3, at its initial range,
+// with the archetype's activation.
+Profile DefaultProfile(int archetype);
+
+// Every range multiplied by factor (> 0): the paper's same-category rule X_Y = (a_Y / a_X) X_X.
+Profile ScaleProfile(const Profile& profile, double factor);
+
+// The wheel blend (synthesis.md §3): FAP by FAP, midpoint = sum w mid, length = sum w len,
+// a FAP missing from one profile counted as [0, 0].
+Profile BlendProfiles(const Profile& a, double weight_a, const Profile& b, double weight_b);
+
+// All profiles known to a run: the six defaults, then the user's. Each archetype has a primary
+// profile (the default unless a user profile is marked `default`), which is the one intermediate
+// expressions are derived from.
+class ProfileSet {
+ public:
+  ProfileSet();
+
+  // Adds the profiles of a profile file (format in synthesis/README.md).
+  Status LoadText(std::string_view text, std::string_view source_name);
+
+  const Profile& Primary(int archetype) const;
+  const Profile* Find(std::string_view name) const;
+  std::vector<const Profile*> OfArchetype(int archetype) const;
+  const std::vector<Profile>& all() const { return profiles_; }
+
+ private:
+  std::vector<Profile> profiles_;
+  std::array<size_t, kNumArchetypes + 1> primary_{};
+};
+
+inline constexpr size_t kMaxProfiles = 1000;
+
+}  // namespace fba::synthesis

@@ -1,0 +1,186 @@
+// The transcribed paper data (Tables 1 and 3), eqs. (1)/(2), the eyelid sign convention and
+// user profile files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "fba/fap_table.h"
+#include "synthesis/archetype_data.h"
+#include "synthesis/profile.h"
+
+namespace fba::synthesis {
+namespace {
+
+const FapRange& RangeOf(const Profile& profile, int fap) {
+  const FapRange* range = profile.find(fap);
+  EXPECT_NE(range, nullptr) << profile.name << " has no FAP " << fap;
+  static const FapRange kNone{};
+  return range ? *range : kNone;
+}
+
+TEST(Table3, EveryDefaultRangeFollowsEquationsOneAndTwo) {
+  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
+    const Profile profile = DefaultProfile(archetype);
+    std::set<int> expected_faps;
+    for (const Table3Row& row : Table3Rows()) {
+      const Table3Cell& cell = row.cell(archetype);
+      if (cell.kind != CellKind::kMeasured) continue;
+      for (int fap : row.faps) {
+        if (fap == 0) continue;
+        expected_faps.insert(fap);
+        // The stated eyelid convention: F19..F22 = -f / 2 (opening shared by both lids).
+        const bool eyelid = fap >= 19 && fap <= 22;
+        const double m = eyelid ? -cell.mean / 2 : cell.mean;
+        const double s = eyelid ? cell.stddev / 2 : cell.stddev;
+        double low = m - s, high = m + s;  // eq. (1)
+        if (!Fap(fap).bidirectional) {     // eq. (2)
+          low = m > 0 ? 0 : m - s;
+          high = m > 0 ? m + s : 0;
+        }
+        const FapRange& range = RangeOf(profile, fap);
+        EXPECT_DOUBLE_EQ(range.low, low) << ExpressionName(archetype) << " FAP " << fap;
+        EXPECT_DOUBLE_EQ(range.high, high) << ExpressionName(archetype) << " FAP " << fap;
+      }
+    }
+    std::set<int> got;
+    for (const FapRange& r : profile.ranges) got.insert(r.fap);
+    EXPECT_EQ(got, expected_faps) << ExpressionName(archetype);
+    EXPECT_DOUBLE_EQ(profile.activation, ArchetypeActivation(archetype));
+  }
+}
+
+TEST(Table3, HandCheckedCellsOfThePaper) {
+  // A few ranges worked out by hand from the printed table.
+  EXPECT_EQ(RangeOf(DefaultProfile(kSurprise), 3), (FapRange{3, 0, 885 + 316}));         // unidirectional
+  EXPECT_EQ(RangeOf(DefaultProfile(kFear), 3), (FapRange{3, 0, 291 + 189}));
+  EXPECT_EQ(RangeOf(DefaultProfile(kAnger), 37), (FapRange{37, 57 - 28, 57 + 28}));
+  EXPECT_EQ(RangeOf(DefaultProfile(kJoy), 54), (FapRange{54, 234 - 98, 234 + 98}));      // combined row
+  EXPECT_EQ(RangeOf(DefaultProfile(kSurprise), 19), (FapRange{19, -127 - 41.5, -127 + 41.5}));
+  EXPECT_EQ(RangeOf(DefaultProfile(kDisgust), 5), (FapRange{5, -177 - 108, -177 + 108}));
+}
+
+TEST(Table3, MarksWithoutNumbersAreNotInTheProfile) {
+  // '-' (in the vocabulary, unverified) and '*' (absent) both leave the FAP out.
+  EXPECT_EQ(Table3CellFor(kAnger, 19).kind, CellKind::kUnverified);
+  EXPECT_EQ(DefaultProfile(kAnger).find(19), nullptr);
+  EXPECT_EQ(Table3CellFor(kSadness, 3).kind, CellKind::kAbsent);
+  EXPECT_EQ(DefaultProfile(kSadness).find(3), nullptr);
+  // F53 has its own '-' row for joy, but the combined stretch row's numbers win.
+  EXPECT_EQ(Table3CellFor(kJoy, 53).kind, CellKind::kMeasured);
+}
+
+TEST(Table3, UnidirectionalFapsAreTheOnesThePaperNames) {
+  std::vector<int> unidirectional;
+  for (const FapInfo& f : AllFaps())
+    if (f.number >= kFirstLowLevelFap && !f.bidirectional) unidirectional.push_back(f.number);
+  EXPECT_EQ(unidirectional, (std::vector<int>{3, 14, 41, 42, 47}));
+}
+
+TEST(Table1, EveryVocabularyNameIsAFap) {
+  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
+    std::set<std::string_view> names;
+    for (std::string_view name : VocabularyNames(archetype)) {
+      EXPECT_TRUE(FapNumberByName(name).has_value()) << name;
+      EXPECT_TRUE(names.insert(name).second) << "duplicate " << name << " in " << ExpressionName(archetype);
+    }
+    EXPECT_EQ(Vocabulary(archetype).size(), names.size());
+  }
+  // The corrected typos: joy has both stretch_r FAPs, fear both mid-lip FAPs.
+  const auto joy = Vocabulary(kJoy);
+  EXPECT_TRUE(std::count(joy.begin(), joy.end(), 7) && std::count(joy.begin(), joy.end(), 54));
+  const auto fear = Vocabulary(kFear);
+  EXPECT_TRUE(std::count(fear.begin(), fear.end(), 4) && std::count(fear.begin(), fear.end(), 5));
+}
+
+// The sign convention judged by what the face must show (synthesis.md §1).
+TEST(SignConvention, SurpriseOpensTheEyesBrowsAndJaw) {
+  const Profile surprise = DefaultProfile(kSurprise);
+  for (int lid : {19, 20, 21, 22}) {
+    // Every eyelid FAP is negative: top lids move up, bottom lids move down, the eye opens.
+    EXPECT_LT(RangeOf(surprise, lid).high, 0) << "FAP " << lid;
+  }
+  for (int brow : {31, 32, 33, 34, 35, 36}) EXPECT_GT(RangeOf(surprise, brow).low, 0) << "FAP " << brow;
+  EXPECT_GT(RangeOf(surprise, 3).mid(), 0);  // open_jaw positive = down
+}
+
+TEST(SignConvention, SadnessRaisesInnerBrowsAndNarrowsTheEyes) {
+  const Profile sadness = DefaultProfile(kSadness);
+  EXPECT_GT(RangeOf(sadness, 31).low, 0);
+  EXPECT_GT(RangeOf(sadness, 32).low, 0);
+  for (int lid : {19, 20, 21, 22}) EXPECT_GT(RangeOf(sadness, lid).low, 0) << "FAP " << lid;  // closing
+  // Slightly: less than a quarter of the way to a closed lid (1024 IRISD).
+  EXPECT_LT(RangeOf(sadness, 19).high, 256);
+}
+
+TEST(SignConvention, JoyStretchesLipCornersAngerLowersAndSqueezesBrows) {
+  const Profile joy = DefaultProfile(kJoy);
+  for (int corner : {6, 7, 53, 54}) EXPECT_GT(RangeOf(joy, corner).low, 0);
+  const Profile anger = DefaultProfile(kAnger);
+  for (int brow : {31, 32, 33, 34, 35, 36}) EXPECT_LT(RangeOf(anger, brow).high, 0);
+  for (int squeeze : {37, 38}) EXPECT_GT(RangeOf(anger, squeeze).low, 0);
+  // Fear opens the eyes like surprise, disgust narrows them like joy.
+  EXPECT_LT(RangeOf(DefaultProfile(kFear), 19).high, 0);
+  EXPECT_GT(RangeOf(DefaultProfile(kDisgust), 19).low, 0);
+}
+
+TEST(ProfileFile, AddsSeveralProfilesPerArchetype) {
+  ProfileSet set;
+  const Status status = set.LoadText(
+      "# two anger profiles of different intensity (paper Fig. 3)\n"
+      "profile anger_mild anger activation=3.0\n"
+      "  squeeze_l_eyebrow 10 40\n"
+      "  38 10 40\n"
+      "profile anger_hot 3 default\n"
+      "  raise_l_i_eyebrow -200 -120\n"
+      "  open_jaw 0 200\n",
+      "user.profiles");
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(set.OfArchetype(kAnger).size(), 3u);
+  ASSERT_NE(set.Find("anger_mild"), nullptr);
+  EXPECT_DOUBLE_EQ(set.Find("anger_mild")->activation, 3.0);
+  EXPECT_EQ(set.Find("anger_mild")->ranges.size(), 2u);
+  EXPECT_EQ(set.Primary(kAnger).name, "anger_hot");  // marked default
+  EXPECT_EQ(set.Primary(kJoy).name, "joy");
+}
+
+TEST(ProfileFile, ErrorsNameFileAndLineAndLeaveTheSetUnchanged) {
+  struct Case {
+    const char* text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"3 0 10\n", "bad.profiles:1: FAP range before any 'profile"},
+      {"profile p anger\nopen_jaw -5 10\n", "bad.profiles:2: open_jaw is unidirectional"},
+      {"profile p anger\n31 10 5\n", "bad.profiles:2: LOW is greater than HIGH"},
+      {"profile p anger\n31 1 5\n31 2 3\n", "bad.profiles:3: raise_l_i_eyebrow appears twice"},
+      {"profile p ecstasy\n", "bad.profiles:1: unknown archetype 'ecstasy'"},
+      {"profile joy joy\n", "bad.profiles:1: profile name 'joy' is an archetype's name"},
+      {"profile p anger\n2 0 1\n", "bad.profiles:2: '2' is not a low-level FAP"},
+      {"profile p anger\n31 1 nan\n", "bad.profiles:2: LOW and HIGH must be numbers"},
+      {"profile p anger\n", "bad.profiles:1: profile 'p' has no FAP ranges"},
+      {"profile p anger\n31 1 2\nprofile p fear\n", "bad.profiles:3: profile 'p' is already defined at line 1"},
+  };
+  for (const Case& c : cases) {
+    ProfileSet set;
+    const size_t before = set.all().size();
+    const Status status = set.LoadText(c.text, "bad.profiles");
+    ASSERT_FALSE(status.ok()) << c.text;
+    EXPECT_EQ(status.message().rfind(c.expected, 0), 0u) << status.message();
+    EXPECT_EQ(status.message().find('\n'), std::string::npos);
+    EXPECT_EQ(set.all().size(), before);
+  }
+}
+
+TEST(ProfileFile, RefusesOversizedInput) {
+  ProfileSet set;
+  const std::string huge(5u << 20, '#');
+  EXPECT_FALSE(set.LoadText(huge, "huge").ok());
+  const std::string long_line = "profile " + std::string(5000, 'a') + " anger\n";
+  const Status status = set.LoadText(long_line, "long");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("long:1:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fba::synthesis
