@@ -6,7 +6,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"fba: MPEG-4 face animation toolkit (FAP codec, synthesis, reference rasterizer)", "fba"};
   app.set_version_flag("--version", std::string("fba ") + FBA_VERSION);
-  app.require_subcommand(1);
+  // Not require_subcommand(): CLI11 would then report a missing subcommand before naming an
+  // unknown flag or word, which hides the actual mistake.
+  app.require_subcommand(0, 1);
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string(e.what()) + "\n"; });
 
   fba::cli::AddInfoCommand(app);
@@ -18,6 +20,10 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      std::fprintf(stderr, "fba: a subcommand is required (try 'fba --help')\n");
+      return 2;
+    }
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::fprintf(stderr, "fba: %s\n", e.what());
