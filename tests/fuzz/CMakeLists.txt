@@ -21,3 +21,4 @@ function(fba_add_fuzz_target name)
 endfunction()
 
 fba_add_fuzz_target(fap_reader fba_core)
+fba_add_fuzz_target(timeline_reader fba_synthesis)
