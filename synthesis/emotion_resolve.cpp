@@ -154,7 +154,7 @@ Result<ResolvedEmotion> ResolveEmotion(const EmotionRequest& request, const Emot
   const std::optional<double> activation = request.activation ? request.activation : word->activation;
   if (!activation)
     return InvalidArgument("emotion '" + name + "' has no published activation (" + word->source +
-                           "): give one, e.g. activation=4.5 in a timeline or --activation 4.5");
+                           "): give one, e.g. '" + name + " activation=4.5' in a timeline or --activation 4.5");
   FBA_RETURN_IF_ERROR(CheckActivation(*activation, name));
   if (word->category)
     return SameCategory(name, word->category, *activation, context,

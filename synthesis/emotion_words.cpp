@@ -171,15 +171,16 @@ constexpr BuiltInWord kWhissellWords[] = {
 // Words the paper names that the tabulation lacks: noun forms share the figures of their
 // adjective; disdain and repulsion (paper §4.1, disgust category) have no published activation.
 constexpr BuiltInWord kPaperWords[] = {
-    {"worry", 3.9, 2.9, 126, kFear, "noun of 'worried'"},
-    {"terror", 6.3, 3.4, 75.7, kFear, "noun of 'terrified'"},
-    {"happiness", 5.3, 5.3, 323.7, kJoy, "noun of 'happy'"},
-    {"delight", 4.2, 6.4, 318.6, 0, "noun of 'delighted'"},
-    {"patience", 3.3, 3.8, 39.7, 0, "noun of 'patient'"},
-    {"bashfulness", 2, 2.7, 74.7, 0, "noun of 'bashful'"},
-    {"guilt", 4, 1.1, 102.3, 0, "noun of 'guilty'"},
-    {"disdain", kNo, kNo, kNo, kDisgust, "paper section 4.1; no published activation"},
-    {"repulsion", kNo, kNo, kNo, kDisgust, "paper section 4.1; no published activation"},
+    {"worry", 3.9, 2.9, 126, kFear, "Whissell 1989, figures of 'worried'; fear category per paper section 4.1"},
+    {"terror", 6.3, 3.4, 75.7, kFear,
+     "Whissell 1989, figures of 'terrified'; fear category per paper section 4.1"},
+    {"happiness", 5.3, 5.3, 323.7, kJoy, "Whissell 1989, figures of 'happy'"},
+    {"delight", 4.2, 6.4, 318.6, 0, "Whissell 1989, figures of 'delighted'"},
+    {"patience", 3.3, 3.8, 39.7, 0, "Whissell 1989, figures of 'patient'"},
+    {"bashfulness", 2, 2.7, 74.7, 0, "Whissell 1989, figures of 'bashful'"},
+    {"guilt", 4, 1.1, 102.3, 0, "Whissell 1989, figures of 'guilty'"},
+    {"disdain", kNo, kNo, kNo, kDisgust, "disgust category per paper section 4.1; not in Whissell's table"},
+    {"repulsion", kNo, kNo, kNo, kDisgust, "disgust category per paper section 4.1; not in Whissell's table"},
 };
 
 std::optional<double> Known(double value) { return value == kNo ? std::nullopt : std::optional<double>(value); }
@@ -200,8 +201,7 @@ WordTable::WordTable() {
     Put({w.word, Known(w.activation), Known(w.evaluation), Known(w.angle), w.category, source});
   }
   for (const BuiltInWord& w : kPaperWords)
-    Put({w.word, Known(w.activation), Known(w.evaluation), Known(w.angle), w.category,
-         std::string("Whissell 1989 (") + w.note + ")"});
+    Put({w.word, Known(w.activation), Known(w.evaluation), Known(w.angle), w.category, w.note});
 }
 
 void WordTable::Put(EmotionWord word) {

@@ -51,13 +51,12 @@ TEST_F(EmotionTest, WhissellFiguresOfTheArchetypesAndThePapersWords) {
     double evaluation;
   };
   // synthesis.md §2 and the paper §4 (delighted: the table gives 6.4, the paper's text 6.6).
-  for (const Expected& e : {Expected{"angry", 4.2, 2.7}, Expected{"sad", 3.8, 2.4}, Expected{"disgusted", 5.0, 3.2},
-                            Expected{"afraid", 4.9, 3.4}, Expected{"surprised", 6.5, 5.2},
-                            Expected{"worried", 3.9, 2.9}, Expected{"worry", 3.9, 2.9},
-                            Expected{"terrified", 6.3, 3.4}, Expected{"terror", 6.3, 3.4},
-                            Expected{"patient", 3.3, 3.8}, Expected{"bashful", 2.0, 2.7},
-                            Expected{"guilty", 4.0, 1.1}, Expected{"delighted", 4.2, 6.4},
-                            Expected{"happy", 5.3, 5.3}}) {
+  for (const Expected& e :
+       {Expected{"angry", 4.2, 2.7}, Expected{"sad", 3.8, 2.4}, Expected{"disgusted", 5.0, 3.2},
+        Expected{"afraid", 4.9, 3.4}, Expected{"surprised", 6.5, 5.2}, Expected{"worried", 3.9, 2.9},
+        Expected{"worry", 3.9, 2.9}, Expected{"terrified", 6.3, 3.4}, Expected{"terror", 6.3, 3.4},
+        Expected{"patient", 3.3, 3.8}, Expected{"bashful", 2.0, 2.7}, Expected{"guilty", 4.0, 1.1},
+        Expected{"delighted", 4.2, 6.4}, Expected{"happy", 5.3, 5.3}}) {
     const EmotionWord* word = words_.Find(e.word);
     ASSERT_NE(word, nullptr) << e.word;
     EXPECT_DOUBLE_EQ(word->activation.value(), e.activation) << e.word;
@@ -135,8 +134,8 @@ TEST_F(EmotionTest, CrossCategoryEmotionLiesBetweenItsTwoArchetypes) {
     int primary;
     int secondary;
   };
-  for (const Case& c : {Case{"hopeful", AngleSet::kWhissell, kAnger, kJoy},
-                        Case{"bashful", AngleSet::kGrid, kFear, kSurprise}}) {
+  for (const Case& c :
+       {Case{"hopeful", AngleSet::kWhissell, kAnger, kJoy}, Case{"bashful", AngleSet::kGrid, kFear, kSurprise}}) {
     const auto resolved = Resolve(c.word, std::nullopt, c.angles);
     ASSERT_TRUE(resolved.ok()) << resolved.status().message();
     const double a = words_.Find(c.word)->activation.value();
@@ -192,10 +191,11 @@ TEST_F(EmotionTest, TheAngleSetIsAStatedChoice) {
 }
 
 TEST_F(EmotionTest, UserWordsAddAndOverride) {
-  ASSERT_TRUE(words_.LoadText("# word activation evaluation angle [category]\n"
-                              "disdain 4.4 - - disgust\n"
-                              "glum 2.5 2.8 120\n",
-                              "my.words")
+  ASSERT_TRUE(words_
+                  .LoadText("# word activation evaluation angle [category]\n"
+                            "disdain 4.4 - - disgust\n"
+                            "glum 2.5 2.8 120\n",
+                            "my.words")
                   .ok());
   ExpectScaled("disdain", kDisgust, 4.4 / 5.0, AngleSet::kWhissell);
   EXPECT_TRUE(Resolve("glum").ok());

@@ -1,5 +1,7 @@
 // The transcribed paper data (Tables 1 and 3), eqs. (1)/(2), the eyelid sign convention and
 // user profile files.
+#include "synthesis/profile.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "fba/fap_table.h"
 #include "synthesis/archetype_data.h"
-#include "synthesis/profile.h"
 
 namespace fba::synthesis {
 namespace {
@@ -52,10 +53,10 @@ TEST(Table3, EveryDefaultRangeFollowsEquationsOneAndTwo) {
 
 TEST(Table3, HandCheckedCellsOfThePaper) {
   // A few ranges worked out by hand from the printed table.
-  EXPECT_EQ(RangeOf(DefaultProfile(kSurprise), 3), (FapRange{3, 0, 885 + 316}));         // unidirectional
+  EXPECT_EQ(RangeOf(DefaultProfile(kSurprise), 3), (FapRange{3, 0, 885 + 316}));  // unidirectional
   EXPECT_EQ(RangeOf(DefaultProfile(kFear), 3), (FapRange{3, 0, 291 + 189}));
   EXPECT_EQ(RangeOf(DefaultProfile(kAnger), 37), (FapRange{37, 57 - 28, 57 + 28}));
-  EXPECT_EQ(RangeOf(DefaultProfile(kJoy), 54), (FapRange{54, 234 - 98, 234 + 98}));      // combined row
+  EXPECT_EQ(RangeOf(DefaultProfile(kJoy), 54), (FapRange{54, 234 - 98, 234 + 98}));  // combined row
   EXPECT_EQ(RangeOf(DefaultProfile(kSurprise), 19), (FapRange{19, -127 - 41.5, -127 + 41.5}));
   EXPECT_EQ(RangeOf(DefaultProfile(kDisgust), 5), (FapRange{5, -177 - 108, -177 + 108}));
 }

@@ -1,4 +1,6 @@
 // From timelines to FAP tracks: ranges, smoothness, reproducibility, blinks, FAP 2.
+#include "synthesis/synthesize.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "fba/fap_file.h"
 #include "synthesis/prng.h"
-#include "synthesis/synthesize.h"
 
 namespace fba::synthesis {
 namespace {
@@ -112,8 +113,8 @@ void ExpectSmooth(const Timeline& timeline, const SynthOptions& options) {
     const double bound = (2 * a * 1.5 / r + l * 1.5 / options.variation_period) / options.fps + 1;
     double largest = 0;
     for (size_t i = 1; i < track.frames.size(); ++i)
-      largest = std::max(largest, std::abs(static_cast<double>(track.frames[i].value(fap)) -
-                                           track.frames[i - 1].value(fap)));
+      largest = std::max(
+          largest, std::abs(static_cast<double>(track.frames[i].value(fap)) - track.frames[i - 1].value(fap)));
     EXPECT_LE(largest, bound) << "FAP " << fap << " at " << options.fps << " fps";
     EXPECT_GT(largest, 0) << "FAP " << fap << " never moves";
   }
@@ -128,9 +129,9 @@ TEST(Synthesize, FrameToFrameChangeIsBounded) {
       ExpectSmooth(DefaultMixedTimeline(), options);
       ExpectSmooth(One("terror", 3), options);
       options.angles = AngleSet::kGrid;
-      ExpectSmooth(*ParseTimeline("0 bashful onset=0.3\n1 angle=200 activation=3\n2.5 surprise onset=0.2\nend 5\n",
-                                  "t"),
-                   options);
+      ExpectSmooth(
+          *ParseTimeline("0 bashful onset=0.3\n1 angle=200 activation=3\n2.5 surprise onset=0.2\nend 5\n", "t"),
+          options);
     }
   }
 }

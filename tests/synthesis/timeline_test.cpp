@@ -1,11 +1,12 @@
 // The timeline text format: parsing, errors with file:line, limits, the example file.
+#include "synthesis/timeline.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
 #include "synthesis/synthesize.h"
-#include "synthesis/timeline.h"
 #include "test_support.h"
 
 namespace fba::synthesis {
@@ -108,8 +109,7 @@ TEST(Timeline, UnknownEmotionIsReportedAtItsLine) {
   EXPECT_NE(message.find("terrified"), std::string::npos) << message;
   const auto disdain = SynthesizeTimeline(*ParseTimeline("0 disdain\n", "z.timeline"), SynthOptions{});
   ASSERT_FALSE(disdain.ok());
-  EXPECT_EQ(disdain.status().message().rfind("z.timeline:1: emotion 'disdain' has no published activation", 0),
-            0u)
+  EXPECT_EQ(disdain.status().message().rfind("z.timeline:1: emotion 'disdain' has no published activation", 0), 0u)
       << disdain.status().message();
 }
 
