@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "fba/fap_table.h"
@@ -92,6 +93,31 @@ TEST(Table1, EveryVocabularyNameIsAFap) {
   EXPECT_TRUE(std::count(joy.begin(), joy.end(), 7) && std::count(joy.begin(), joy.end(), 54));
   const auto fear = Vocabulary(kFear);
   EXPECT_TRUE(std::count(fear.begin(), fear.end(), 4) && std::count(fear.begin(), fear.end(), 5));
+}
+
+TEST(Table1, AgreesWithTable3ExceptWhereThePrintedTablesDiffer) {
+  // The paper's two tables disagree in a few places; the default profiles follow Table 3
+  // (synthesis.md §1). These are the only differences, listed in synthesis/README.md.
+  const std::map<int, std::vector<int>> numbers_outside_vocabulary = {
+      {kAnger, {33, 34, 35, 36}}, {kFear, {21, 22}}, {kDisgust, {5, 33, 34}},
+      {kSurprise, {5, 6, 7, 19, 20, 21, 22, 53, 54}}};
+  const std::map<int, std::vector<int>> vocabulary_marked_absent = {{kAnger, {5}}};
+  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
+    const std::vector<int> vocabulary = Vocabulary(archetype);
+    std::vector<int> outside, absent;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+      const bool listed = std::count(vocabulary.begin(), vocabulary.end(), fap) > 0;
+      const CellKind kind = Table3CellFor(archetype, fap).kind;
+      if (!listed && kind != CellKind::kAbsent) outside.push_back(fap);
+      if (listed && kind == CellKind::kAbsent) absent.push_back(fap);
+    }
+    const auto o = numbers_outside_vocabulary.find(archetype);
+    const auto a = vocabulary_marked_absent.find(archetype);
+    EXPECT_EQ(outside, o == numbers_outside_vocabulary.end() ? std::vector<int>{} : o->second)
+        << ExpressionName(archetype);
+    EXPECT_EQ(absent, a == vocabulary_marked_absent.end() ? std::vector<int>{} : a->second)
+        << ExpressionName(archetype);
+  }
 }
 
 // The sign convention judged by what the face must show (synthesis.md §1).
