@@ -1,3 +1,10 @@
-# fba_video -> fba_render, FFmpeg (placeholder until video output lands).
-add_library(fba_video INTERFACE)
-target_link_libraries(fba_video INTERFACE fba_render)
+# fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries (PNG with
+# zlib). Links fba_render and FFmpeg; nothing below it may link FFmpeg.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FBA_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+find_package(ZLIB REQUIRED)
+
+add_library(fba_video STATIC
+  png.cpp
+)
+target_link_libraries(fba_video PUBLIC fba_render PRIVATE PkgConfig::FBA_FFMPEG ZLIB::ZLIB)

@@ -1,0 +1,82 @@
+#include "fba/render/deform.h"
+
+#include <cmath>
+
+namespace fba::render {
+namespace {
+
+double Value(const FapValues& values, int fap) { return values[static_cast<size_t>(fap - 1)]; }
+
+// Angle in radians of a rotation FAP, signed so that positive turns toward the table's
+// positive direction (right-handed about the FAP's axis).
+double Angle(const FapValues& values, int fap) {
+  return Value(values, fap) * FapUnits::kAngleUnit * Fap(fap).sign;
+}
+
+void Blend(const std::vector<WeightedVertex>& group, const Mat3& r, Vec3f pivot, std::vector<Vec3f>& p) {
+  for (const WeightedVertex& w : group) {
+    Vec3f& v = p[w.vertex];
+    const Vec3f turned = pivot + r * (v - pivot);
+    v = w.weight >= 1.0f ? turned : v + (turned - v) * w.weight;
+  }
+}
+
+}  // namespace
+
+Mat3 RotationYawPitchRoll(double yaw, double pitch, double roll) {
+  const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch);
+  const double cr = std::cos(roll), sr = std::sin(roll);
+  // Ry * Rx * Rz, written out.
+  const double m[3][3] = {
+      {cy * cr + sy * sp * sr, -cy * sr + sy * sp * cr, sy * cp},
+      {cp * sr, cp * cr, -sp},
+      {-sy * cr + cy * sp * sr, sy * sr + cy * sp * cr, cy * cp},
+  };
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.m[i][j] = static_cast<float>(m[i][j]);
+  return out;
+}
+
+void Deformer::Pose(const FapValues& values, std::vector<Vec3f>& out) const {
+  const FaceModel& m = model_;
+  out = m.positions;
+  for (int n = kFirstLowLevelFap; n <= kNumFaps; ++n) {
+    const float v = static_cast<float>(Value(values, n));
+    if (v == 0.0f) continue;
+    for (const VertexInfluence& inf : m.influences[static_cast<size_t>(n - 1)]) out[inf.vertex] += inf.per_unit * v;
+  }
+  for (int e = 0; e < 2; ++e) {
+    if (!m.eyes[e]) continue;
+    const EyeRig& eye = *m.eyes[e];
+    // The eyeball's first vertex (its front pole) moves only with the thrust FAP, so it tells
+    // where the centre went.
+    const uint32_t pole = eye.eyeball.front();
+    const Vec3f center = eye.center + (out[pole] - m.positions[pole]);
+    const double yaw = Angle(values, 23 + e), pitch = Angle(values, 25 + e);
+    if (yaw != 0 || pitch != 0) {
+      const Mat3 r = RotationYawPitchRoll(yaw, pitch, 0);
+      for (uint32_t v : eye.eyeball) out[v] = center + r * (out[v] - center);
+    }
+    const float keep = eye.radius + eye.lid_clearance;
+    for (uint32_t v : eye.lids) {
+      const Vec3f d = out[v] - center;
+      const float len = Length(d);
+      if (d.z > 0 && len < keep && len > 0) out[v] = center + d * (keep / len);
+    }
+  }
+  if (m.jaw) {
+    const double angle = Value(values, 3) * m.units.of(Fap(3).unit) / m.jaw->chin_distance;
+    if (angle != 0) Blend(m.jaw->vertices, RotationYawPitchRoll(0, angle, 0), m.jaw->hinge, out);
+  }
+  const double yaw = Angle(values, 49), pitch = Angle(values, 48), roll = Angle(values, 50);
+  if (yaw != 0 || pitch != 0 || roll != 0) Blend(m.head, RotationYawPitchRoll(yaw, pitch, roll), m.head_pivot, out);
+}
+
+std::vector<Vec3f> Deformer::Pose(const FapFrame& frame) const {
+  std::vector<Vec3f> out;
+  Pose(EffectiveFapValues(frame), out);
+  return out;
+}
+
+}  // namespace fba::render
