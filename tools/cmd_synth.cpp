@@ -153,19 +153,40 @@ void RunProfiles(const ProfilesArgs& args) {
                   w.category ? std::string(ExpressionName(w.category)).c_str() : "-", w.source.c_str());
     return;
   }
-  std::vector<std::string> names;
-  if (!args.name.empty()) {
-    names.push_back(args.name);
-  } else {
-    for (const syn::Profile& profile : profiles.all()) names.push_back(profile.name);
-  }
-  for (size_t i = 0; i < names.size(); ++i) {
+  auto resolve_and_print = [&](const std::string& name) {
     syn::EmotionRequest request;
-    request.name = names[i];
+    request.name = name;
     request.activation = args.activation;
-    const syn::ResolvedEmotion emotion = ValueOrThrow(syn::ResolveEmotion(request, context));
-    if (i) std::cout << '\n';
-    PrintProfile(emotion);
+    PrintProfile(ValueOrThrow(syn::ResolveEmotion(request, context)));
+  };
+  // An archetype: its primary profile, then its other profiles (the paper has several per archetype).
+  auto print_archetype = [&](int archetype) {
+    const std::string name(ExpressionName(archetype));
+    resolve_and_print(name);
+    const syn::Profile& primary = profiles.Primary(archetype);
+    for (const syn::Profile* other : profiles.OfArchetype(archetype)) {
+      if (other == &primary) continue;
+      syn::ResolvedEmotion alternative;
+      alternative.label = other->name;
+      alternative.activation = args.activation.value_or(other->activation);
+      alternative.profile = syn::ScaleProfile(*other, alternative.activation / other->activation);
+      alternative.rule = "another " + name + " profile (" + other->source + "), not the primary";
+      std::cout << '\n';
+      PrintProfile(alternative);
+    }
+  };
+  if (args.name.empty()) {
+    for (int archetype = 1; archetype <= syn::kNumArchetypes; ++archetype) {
+      if (archetype > 1) std::cout << '\n';
+      print_archetype(archetype);
+    }
+    return;
+  }
+  const auto archetype = ExpressionByName(syn::Lowercase(args.name));
+  if (archetype && syn::IsArchetype(*archetype)) {
+    print_archetype(*archetype);
+  } else {
+    resolve_and_print(args.name);
   }
 }
 

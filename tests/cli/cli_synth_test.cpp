@@ -137,6 +137,10 @@ TEST(CliProfiles, PrintsRangesOfArchetypesAndWords) {
   const auto soft = RunCli("profiles anger_soft --profiles '" + user + "'");
   ASSERT_EQ(soft.exit_code, 0) << soft.err;
   EXPECT_NE(soft.out.find("squeeze_r_eyebrow"), std::string::npos);
+  // An archetype's name lists its primary profile first, then the others.
+  const auto both = RunCli("profiles anger --profiles '" + user + "'");
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  EXPECT_LT(both.out.find("profile 'anger'"), both.out.find("anger_soft"));
   EXPECT_EQ(RunCli("profiles nosuchword").exit_code, 1);
 }
 
