@@ -10,3 +10,6 @@ add_library(fba_synthesis STATIC
   timeline.cpp
 )
 target_link_libraries(fba_synthesis PUBLIC fba_core)
+# Same seed, same bytes on every platform: forbid fused multiply-add contraction (clang
+# contracts by default on some targets), so every product and sum rounds as written.
+target_compile_options(fba_synthesis PRIVATE -ffp-contract=off)
