@@ -5,5 +5,8 @@ add_library(fba_codec STATIC
   syntax.cpp
   prediction.cpp
   plane_data.cpp
+  coding_state.cpp
+  encoder.cpp
+  decoder.cpp
 )
 target_link_libraries(fba_codec PUBLIC fba_core)

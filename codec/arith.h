@@ -29,6 +29,16 @@ inline constexpr int kDecoderRewindBits = 14;
 // (length > Q1 >= total), and each shift doubles it until it exceeds Q1 again.
 inline constexpr int kMaxShiftsPerSymbol = 15;
 
+// Exact floor(a / total) by multiplication: with inverse = ceil(2^44 / total), total <= 16383
+// and a <= 65536 * total (a = length * cum, cum <= total), (a * inverse) >> 44 is exact (the
+// error a / 2^44 stays below 1 / total) and the product fits 64 bits. Saves the two integer
+// divisions per symbol that dominated decoding time.
+inline constexpr int kInverseShift = 44;
+uint64_t TotalInverse(uint32_t total);
+inline uint32_t DivideByTotal(uint32_t a, uint64_t inverse) {
+  return static_cast<uint32_t>((a * inverse) >> kInverseShift);
+}
+
 // A model of n symbols. Adaptive models keep cum[0..n] (the frequencies are the differences);
 // non-adaptive models are the uniform distribution (§6.4: intra models are rebuilt uniform at
 // every intra plane and never updated), cum[j] = n - j, stored implicitly.
@@ -41,7 +51,8 @@ class AcModel {
   uint32_t cum(int s) const { return adaptive_ ? cum_[static_cast<size_t>(s)] : static_cast<uint32_t>(n_ - s); }
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
-  // Halve when the total has reached 16383, then count s once more (§6.2). No-op if not adaptive.
+  // Halve when the total has reached 16383, then count s once more (§6.2). No-op if not
+  // adaptive. (One-symbol models are never updated by the coder: their counts are unobservable.)
   void Update(int s);
   // freq[s] (for tests).
   uint32_t frequency(int s) const { return cum(s) - cum(s + 1); }
@@ -49,6 +60,7 @@ class AcModel {
  private:
   std::vector<uint16_t> cum_;  // n + 1 entries when adaptive
   int n_ = 0;
+  int last_ = 0;  // the last symbol coded (a search hint)
   bool adaptive_ = false;
 };
 
@@ -86,12 +98,12 @@ class ArithCoder {
   uint64_t encoded_bits() const { return encoded_bits_; }
 
  private:
-  // Shared by both directions: the new interval for symbol s.
+  // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3).
   void Narrow(const AcModel& m, int s) {
     const uint32_t length = high_ - low_ + 1;
-    const uint32_t total = m.total();
-    high_ = low_ - 1 + (length * m.cum(s)) / total;
-    low_ = low_ + (length * m.cum(s + 1)) / total;
+    const uint64_t inverse = TotalInverse(m.total());
+    high_ = low_ - 1 + DivideByTotal(length * m.cum(s), inverse);
+    low_ = low_ + DivideByTotal(length * m.cum(s + 1), inverse);
   }
   void EmitBit(BitWriter& out, uint32_t bit);
   void EmitBitPlusPending(BitWriter& out, uint32_t bit);
@@ -106,9 +118,11 @@ class ArithCoder {
 
   // Decoder bookkeeping for the rewind.
   Rewind rewind_ = Rewind::kRecommended;
-  uint64_t destuffed_count_ = 0;
-  std::array<uint64_t, 16> position_after_{};  // raw position after de-stuffed bit k, at [k & 15]
-  uint64_t violation_index_ = 0;               // de-stuffed index of the first 0 where stuffing was due
+  uint64_t segment_start_ = 0;        // raw position of the segment's first bit
+  uint64_t destuffed_count_ = 0;      // de-stuffed bits read in this segment
+  uint64_t stuffing_bits_ = 0;        // stuffing bits removed in this segment
+  uint64_t last_stuffing_index_ = 0;  // de-stuffed bit the last stuffing bit preceded
+  uint64_t violation_index_ = 0;      // de-stuffed index of the first 0 where stuffing was due
   uint64_t violation_position_ = 0;
 };
 

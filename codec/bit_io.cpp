@@ -1,5 +1,6 @@
 #include "codec/bit_io.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace fba::codec {
@@ -22,8 +23,9 @@ void BitWriter::Append(const BitWriter& other) {
   for (; i < n; ++i) PutBit((other.bytes_[i >> 3] >> (7 - (i & 7))) & 1u);
 }
 
-std::vector<uint8_t> BitWriter::TakeCompleteBytes() {
-  const uint64_t whole = bits_ / 8;
+std::vector<uint8_t> BitWriter::TakeCompleteBytesBefore(uint64_t limit) {
+  const uint64_t held_limit = limit < taken_bits_ ? 0 : std::min(limit - taken_bits_, bits_);
+  const uint64_t whole = held_limit / 8;
   std::vector<uint8_t> out(bytes_.begin(), bytes_.begin() + static_cast<ptrdiff_t>(whole));
   bytes_.erase(bytes_.begin(), bytes_.begin() + static_cast<ptrdiff_t>(whole));
   bits_ -= whole * 8;

@@ -56,7 +56,9 @@ class BitWriter {
   uint64_t first_held_bit() const { return taken_bits_; }
 
   // Removes and returns the complete bytes; a partial last byte stays.
-  std::vector<uint8_t> TakeCompleteBytes();
+  std::vector<uint8_t> TakeCompleteBytes() { return TakeCompleteBytesBefore(position()); }
+  // The same, but only bytes that end at or before absolute bit `limit`.
+  std::vector<uint8_t> TakeCompleteBytesBefore(uint64_t limit);
   // Everything written and still held, the last byte zero-padded.
   const std::vector<uint8_t>& bytes() const { return bytes_; }
 

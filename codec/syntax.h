@@ -80,6 +80,13 @@ struct HighLevelFlags {
   bool operator==(const HighLevelFlags&) const = default;
 };
 
+// Frame rate of a temporal header with is_frame_rate: frame_rate + seconds/16, times 1000/1001
+// when frequency_offset is set (in floating point, not D's integer arithmetic, §10.5).
+double FrameRateOf(const TemporalHeader& h);
+// The representable frame rate nearest to `fps` (with or without frequency offset; exact
+// values preferred). Fails for fps <= 0 or beyond 255 + 15/16.
+Status SetFrameRate(double fps, TemporalHeader& h);
+
 // Upper bound on number_of_frames_to_skip accepted by the reader (a guard against a stream
 // of 0xF chunks; about 4.5 days at 30 frames/s).
 inline constexpr int64_t kMaxFramesToSkip = int64_t{1} << 24;

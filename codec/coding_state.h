@@ -1,0 +1,40 @@
+// The state the encoder and the decoder both keep between planes: D's ranges, the models, the
+// closed-loop reconstruction and the current mask. Both sides change it through the same calls,
+// so what the encoder assumes is what the decoder has.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "codec/plane_data.h"
+#include "codec/prediction.h"
+#include "codec/syntax.h"
+
+namespace fba::codec {
+
+struct CodingState {
+  RangeState ranges;
+  CodingModels models;
+  Reconstruction recon;
+  FapMask mask;
+  std::vector<uint8_t> active_low;  // masked FAPs 3..68, ascending
+  int fap_quant = 0;
+  bool have_intra = false;
+
+  // An intra plane's face header takes effect: D's default reload test, the transmitted
+  // min/max, the new mask, fresh models (§5.4, §6.4). Returns true if defaults were reloaded.
+  bool ApplyIntraHeader(const IntraFaceHeader& h);
+
+  int active_count() const {
+    return static_cast<int>(active_low.size()) + (mask.test(0) ? 1 : 0) + (mask.test(1) ? 1 : 0);
+  }
+};
+
+// Symbols of a frame from its values (encoder), updating the reconstruction. `frame_label`
+// prefixes any error ("frame 12: ...").
+Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, PlaneSymbols& symbols,
+                      const std::string& frame_label);
+// Values from decoded symbols (decoder), updating the reconstruction.
+Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
+
+}  // namespace fba::codec

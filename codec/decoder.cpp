@@ -1,0 +1,353 @@
+#include "codec/decoder.h"
+
+#include <cstdio>
+#include <utility>
+
+#include "codec/bit_io.h"
+#include "codec/plane_data.h"
+
+namespace fba::codec {
+namespace {
+
+std::string Hex32(uint32_t v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%08X", v);
+  return buf;
+}
+
+// Bits needed after an object start code before D's first-plane peek can be answered.
+constexpr uint64_t kPeekBits = 8 + 32;
+
+}  // namespace
+
+FapFrame FrameForOutput(const DecodedFrame& decoded) {
+  FapFrame out;
+  out.frame_number = decoded.frame.frame_number;
+  out.mask = decoded.frame.mask | decoded.mirrored;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+    if (out.has(fap)) out.values[static_cast<size_t>(fap - 1)] = decoded.frame.value(fap);
+  if (out.has(1)) out.viseme = decoded.frame.viseme;
+  if (out.has(2)) out.expression = decoded.frame.expression;
+  return out;
+}
+
+StreamDecoder::StreamDecoder(DecoderOptions options) : options_(std::move(options)) {}
+
+void StreamDecoder::Push(std::span<const uint8_t> bytes) { buf_.insert(buf_.end(), bytes.begin(), bytes.end()); }
+
+BitReader StreamDecoder::Reader() const {
+  BitReader r(buf_, buf_start_byte_ * 8);
+  return r;
+}
+
+void StreamDecoder::Compact() {
+  // Nothing before the next plane is ever read again (rewinds stay inside a plane).
+  const uint64_t keep_from = pos_ / 8;
+  const uint64_t drop = keep_from - buf_start_byte_;
+  if (drop < 4096 && drop * 2 < buf_.size()) return;
+  buf_.erase(buf_.begin(), buf_.begin() + static_cast<ptrdiff_t>(drop));
+  buf_start_byte_ = keep_from;
+}
+
+Result<DecodeEvent> StreamDecoder::Fail(Status status, uint64_t plane_start_bit) {
+  if (options_.resync && state_ != State::kObjectStart) {
+    warnings_.push_back(status.message() + "; resynchronising at the next plane start code");
+    ++resyncs_;
+    state_ = State::kResync;
+    resync_from_byte_ = plane_start_bit / 8 + 1;
+    state_coding_.have_intra = false;  // only an intra plane can restart decoding
+    at_start_code_ = false;
+    return status;  // Next() sees State::kResync and carries on
+  }
+  failure_ = std::move(status);
+  state_ = State::kFailed;
+  return failure_;
+}
+
+Result<DecodeEvent> StreamDecoder::Next(DecodedFrame& out) {
+  for (;;) {
+    switch (state_) {
+      case State::kObjectStart: {
+        auto ev = DecodeObjectStart();
+        if (!ev.ok() || *ev != DecodeEvent::kFrame) return ev;
+        continue;  // start code read; go on to the first plane
+      }
+      case State::kPlanes: {
+        auto ev = DecodePlane(out);
+        if (!ev.ok() && state_ == State::kResync) continue;
+        return ev;
+      }
+      case State::kResync: {
+        auto ev = Resync();
+        if (!ev.ok() || *ev != DecodeEvent::kFrame) return ev;
+        continue;
+      }
+      case State::kDone:
+        return DecodeEvent::kEndOfStream;
+      case State::kFailed:
+        return failure_;
+    }
+  }
+}
+
+Result<DecodeEvent> StreamDecoder::DecodeObjectStart() {
+  if (buf_.size() < 4) {
+    if (!eof_) return DecodeEvent::kNeedMoreData;
+    return Fail(Truncated(options_.source_name + ": bit 0: stream ends before the 32-bit fba_object_start_code (" +
+                          std::to_string(buf_.size()) + " bytes)"),
+                0);
+  }
+  BitReader r = Reader();
+  const uint32_t code = r.ReadBits(32);
+  if (!IsObjectStartCode(code))
+    return Fail(BitstreamError(options_.source_name + ": bit 0: bad start code " + Hex32(code) +
+                               ", expected fba_object_start_code 0x000001BA (or the old 0x00000101)"),
+                0);
+  if (code != kObjectStartCode)
+    warnings_.push_back(options_.source_name + ": old fba_object_start_code " + Hex32(code) + " accepted");
+  pos_ = 32;
+  state_ = State::kPlanes;
+  return DecodeEvent::kFrame;
+}
+
+Result<DecodeEvent> StreamDecoder::Resync() {
+  for (;;) {
+    const uint64_t from = resync_from_byte_ < buf_start_byte_ ? 0 : resync_from_byte_ - buf_start_byte_;
+    const auto hit = FindStartCodePrefix(buf_, static_cast<size_t>(from));
+    if (!hit) {
+      if (eof_) {
+        warnings_.push_back(options_.source_name + ": no plane start code after the error; stream ends");
+        state_ = State::kDone;
+        return DecodeEvent::kEndOfStream;
+      }
+      // Keep the last 3 bytes: a prefix may straddle the next chunk.
+      const uint64_t keep = buf_.size() > 3 ? buf_.size() - 3 : 0;
+      buf_.erase(buf_.begin(), buf_.begin() + static_cast<ptrdiff_t>(keep));
+      buf_start_byte_ += keep;
+      resync_from_byte_ = buf_start_byte_;
+      return DecodeEvent::kNeedMoreData;
+    }
+    const uint64_t byte = buf_start_byte_ + *hit;
+    const uint32_t code = (uint32_t{buf_[*hit]} << 24) | (uint32_t{buf_[*hit + 1]} << 16) |
+                          (uint32_t{buf_[*hit + 2]} << 8) | buf_[*hit + 3];
+    if (code == kEndCode) {
+      pos_ = (byte + 4) * 8;
+      state_ = State::kDone;
+      end_code_seen_ = true;
+      return DecodeEvent::kEndOfStream;
+    }
+    if (IsPlaneStartCode(code)) {
+      pos_ = byte * 8;
+      at_start_code_ = true;
+      first_plane_ = false;
+      state_ = State::kPlanes;
+      need_bits_ = 0;
+      return DecodeEvent::kFrame;
+    }
+    resync_from_byte_ = byte + 1;  // some other start code: keep looking
+  }
+}
+
+Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
+  BitReader r = Reader();
+  r.Seek(pos_);
+  if (!eof_ && r.remaining() < need_bits_) return DecodeEvent::kNeedMoreData;
+  const uint64_t plane_start = pos_;
+  ErrorContext ctx{&options_.source_name, planes_};
+
+  // After each plane D looks for the end code at the next byte boundary (§1.2).
+  if (!first_plane_ && !at_start_code_) {
+    const auto peek = r.PeekNextBytealigned();
+    if (!peek) {
+      if (!eof_) {
+        need_bits_ = kPeekBits;
+        return DecodeEvent::kNeedMoreData;
+      }
+      return Fail(ErrorAt(StatusCode::kTruncated, ctx, r.end_position(),
+                          "stream ends without the end code 0x000001B1"),
+                  plane_start);
+    }
+    if (*peek == kEndCode) {
+      if (!r.StuffingIsCanonical())
+        warnings_.push_back(ErrorAt(StatusCode::kOk, ctx, pos_, "stuffing before the end code is not '0' + '1's")
+                                .message());
+      r.SkipToByteBoundaryD();
+      r.ReadBits(32);
+      pos_ = r.position();
+      state_ = State::kDone;
+      end_code_seen_ = true;
+      return DecodeEvent::kEndOfStream;
+    }
+  }
+
+  // Optional plane start code.
+  bool start_code = false;
+  if (at_start_code_) {
+    const uint32_t code = r.ReadBits(32);
+    start_code = true;
+    at_start_code_ = false;
+    if (code != kPlaneStartCode)
+      warnings_.push_back(ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(code) + " accepted")
+                              .message());
+  } else {
+    const auto peek = r.PeekNextBytealigned();
+    if (!peek && !eof_) {
+      need_bits_ = kPeekBits;
+      return DecodeEvent::kNeedMoreData;
+    }
+    if (peek && IsPlaneStartCode(*peek)) {
+      r.SkipToByteBoundaryD();
+      r.ReadBits(32);
+      start_code = true;
+      if (*peek != kPlaneStartCode)
+        warnings_.push_back(
+            ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(*peek) + " accepted").message());
+    }
+  }
+
+  // Header: parsed without touching the decoder state, so running out of buffered input here
+  // just means waiting for more.
+  PlaneHeader header;
+  ReadVisitor fixed(r, ctx);
+  if (Status st = VisitPlaneHeader(fixed, header); !st.ok()) {
+    if (st.code() == StatusCode::kTruncated && !eof_) {
+      need_bits_ = r.end_position() - plane_start + 64;
+      return DecodeEvent::kNeedMoreData;
+    }
+    return Fail(std::move(st), plane_start);
+  }
+  if (!header.is_intra && !state_coding_.have_intra)
+    return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start,
+                        "predictive plane before any intra plane (nothing to predict from)"),
+                plane_start);
+
+  const FapMask& mask = header.is_intra ? header.face.mask : state_coding_.mask;
+  size_t low_count = 0;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) low_count += mask.test(static_cast<size_t>(fap - 1));
+  const uint64_t bound = PlaneDataReadBound(mask, low_count);
+  if (!eof_ && r.remaining() < bound) {
+    need_bits_ = r.position() - plane_start + bound;
+    return DecodeEvent::kNeedMoreData;
+  }
+  need_bits_ = 0;
+
+  // From here on the state changes; any failure is final for this plane.
+  PlaneInfo info;
+  info.plane = planes_;
+  info.intra = header.is_intra;
+  info.start_code = start_code;
+  info.bit_offset = plane_start;
+  info.temporal = header.temporal;
+  if (header.is_intra) info.defaults_reloaded = state_coding_.ApplyIntraHeader(header.face);
+  info.fap_quant = state_coding_.fap_quant;
+  info.active_faps = state_coding_.active_count();
+
+  AcReadVisitor coded(r, ctx, options_.rewind);
+  if (Status st = VisitPlaneData(coded, state_coding_.mask, state_coding_.active_low, header.is_intra,
+                                 state_coding_.models, symbols_);
+      !st.ok())
+    return Fail(std::move(st), plane_start);
+  if (Status st = SymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
+    return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+
+  pos_ = r.position();
+  info.bits = pos_ - plane_start;
+  ApplyTiming(header, info);
+  out.plane = info;
+  FinishFrame(symbols_, out);
+  first_plane_ = false;
+  ++planes_;
+  Compact();
+  return DecodeEvent::kFrame;
+}
+
+void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
+  const int64_t index = next_frame_index_ + h.temporal.frames_to_skip;
+  if (h.is_intra && h.temporal.has_frame_rate) {
+    const double rate = FrameRateOf(h.temporal);
+    if (rate > 0) {
+      if (rate != fps_) {
+        anchor_time_ += static_cast<double>(index - anchor_index_) / fps_;
+        anchor_index_ = index;
+        fps_ = rate;
+      }
+      saw_frame_rate_ = true;
+    } else {
+      warnings_.push_back(options_.source_name + ": plane " + std::to_string(info.plane) +
+                          ": frame rate 0 ignored");
+    }
+  }
+  if (h.is_intra && h.temporal.has_time_code) {
+    anchor_time_ = h.temporal.time_code_hours * 3600.0 + h.temporal.time_code_minutes * 60.0 +
+                   h.temporal.time_code_seconds;
+    anchor_index_ = index;
+  }
+  info.frame_index = index;
+  info.frames_skipped = h.temporal.frames_to_skip;
+  info.frame_rate = fps_;
+  info.time_seconds = anchor_time_ + static_cast<double>(index - anchor_index_) / fps_;
+  next_frame_index_ = index + 1;
+}
+
+void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) {
+  const CodingState& st = state_coding_;
+  // D's output: coded FAPs take their reconstruction, the others hold their last value.
+  for (const uint8_t fap : st.active_low) output_.values[fap - 1u] = st.recon.low[fap];
+  FapFrame& f = out.frame;
+  f = output_;
+  out.mirrored.reset();
+  if (options_.lr_copy) {
+    for (const auto& pair : LeftRightFapPairs()) {
+      const bool left = st.mask.test(static_cast<size_t>(pair[0] - 1));
+      const bool right = st.mask.test(static_cast<size_t>(pair[1] - 1));
+      if (left == right) continue;
+      const int from = left ? pair[0] : pair[1];
+      const int to = left ? pair[1] : pair[0];
+      output_.values[static_cast<size_t>(to - 1)] = output_.values[static_cast<size_t>(from - 1)];
+      out.mirrored.set(static_cast<size_t>(to - 1));
+    }
+    f.values = output_.values;
+  }
+  if (st.mask.test(0)) {
+    f.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2], st.recon.high[kVisemeBlend],
+                symbols.flags.viseme_def};
+    output_.viseme = f.viseme;
+  }
+  if (st.mask.test(1)) {
+    f.expression = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
+                    st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
+                    symbols.flags.init_face, symbols.flags.expression_def};
+    output_.expression = f.expression;
+  }
+  f.mask = st.mask;
+  f.frame_number = out.plane.frame_index;
+}
+
+DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& options) {
+  DecodeResult result;
+  StreamDecoder decoder(options);
+  decoder.Push(bytes);
+  decoder.PushEnd();
+  DecodedFrame frame;
+  for (;;) {
+    auto ev = decoder.Next(frame);
+    if (!ev.ok()) {
+      result.error = ev.status();
+      break;
+    }
+    if (*ev == DecodeEvent::kEndOfStream) {
+      result.end_code = decoder.end_code_seen();
+      break;
+    }
+    if (*ev == DecodeEvent::kFrame) {
+      result.track.frames.push_back(FrameForOutput(frame));
+      if (result.frames.empty()) result.track.fps = frame.plane.frame_rate;
+      result.frames.push_back(frame);
+    }
+  }
+  result.warnings = decoder.warnings();
+  result.total_bits = decoder.bit_position();
+  return result;
+}
+
+}  // namespace fba::codec

@@ -1,0 +1,137 @@
+// FAP stream decoder: bytes in, frames out, in constant memory (fba-bitstream.md; D defines
+// the bitstream). Push any chunks of bytes, then pull frames with Next(); a plane is decoded
+// only once enough input is buffered for its worst case, so feeding one byte at a time gives
+// the same frames as feeding the whole stream.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "codec/arith.h"
+#include "codec/coding_state.h"
+#include "codec/syntax.h"
+#include "fba/fap_track.h"
+#include "fba/status.h"
+
+namespace fba::codec {
+
+struct DecoderOptions {
+  std::string source_name = "<stream>";  // prefix of every error and warning
+  bool lr_copy = true;                   // D's left/right mirroring after each plane (§5.5)
+  bool resync = false;                   // on an error, skip to the next plane start code
+  ArithCoder::Rewind rewind = ArithCoder::Rewind::kRecommended;  // §6.5 rule (kReferenceD = D)
+};
+
+// D's default frame rate when a stream sends none (§1.2).
+inline constexpr double kDefaultStreamFrameRate = 30.0;
+
+struct PlaneInfo {
+  int64_t plane = 0;          // 0-based plane number
+  int64_t frame_index = 0;    // frame slot, counting skipped frames
+  double time_seconds = 0;    // from the frame rate, skips and time codes
+  bool intra = false;
+  bool start_code = false;    // preceded by a plane start code
+  uint64_t bit_offset = 0;    // first bit of the plane (of its start-code stuffing, if any)
+  uint64_t bits = 0;
+  int fap_quant = 0;
+  int active_faps = 0;        // coded FAPs, high-level ones included
+  int64_t frames_skipped = 0;
+  double frame_rate = 0;      // in effect for this plane
+  bool defaults_reloaded = false;  // D reloaded its default ranges here (§5.4)
+  TemporalHeader temporal;
+};
+
+struct DecodedFrame {
+  FapFrame frame;    // mask = the coded mask; values = D's output (held outside the mask, L/R copies)
+  FapMask mirrored;  // FAPs outside the mask that received a left/right copy
+  PlaneInfo plane;
+};
+
+// The frame as a .fap writer should see it: the coded mask plus the mirrored FAPs, values
+// outside that mask zero.
+FapFrame FrameForOutput(const DecodedFrame& decoded);
+
+enum class DecodeEvent { kFrame, kNeedMoreData, kEndOfStream };
+
+class StreamDecoder {
+ public:
+  explicit StreamDecoder(DecoderOptions options = {});
+
+  void Push(std::span<const uint8_t> bytes);
+  void Push(std::string_view bytes) {
+    Push(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+  }
+  void PushEnd() { eof_ = true; }
+
+  // kFrame fills `out`; kNeedMoreData asks for Push (or PushEnd); kEndOfStream after the end
+  // code. An error is final (returned again on every later call) unless resync is on, in which
+  // case it becomes a warning and decoding goes on at the next plane start code.
+  Result<DecodeEvent> Next(DecodedFrame& out);
+
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  double frame_rate() const { return fps_; }
+  bool stream_has_frame_rate() const { return saw_frame_rate_; }
+  uint64_t bit_position() const { return pos_; }
+  size_t buffered_bytes() const { return buf_.size(); }
+  int resync_count() const { return resyncs_; }
+  bool end_code_seen() const { return end_code_seen_; }
+
+ private:
+  enum class State { kObjectStart, kPlanes, kResync, kDone, kFailed };
+  Result<DecodeEvent> DecodeObjectStart();
+  Result<DecodeEvent> DecodePlane(DecodedFrame& out);
+  Result<DecodeEvent> Resync();
+  Result<DecodeEvent> Fail(Status status, uint64_t plane_start_bit);
+  BitReader Reader() const;
+  void Compact();
+  void ApplyTiming(const PlaneHeader& h, PlaneInfo& info);
+  void FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out);
+
+  DecoderOptions options_;
+  std::vector<uint8_t> buf_;
+  uint64_t buf_start_byte_ = 0;  // stream offset of buf_[0]
+  uint64_t pos_ = 0;             // absolute bit position of the next plane
+  uint64_t need_bits_ = 0;       // do not retry before this many bits are buffered past pos_
+  bool eof_ = false;
+  State state_ = State::kObjectStart;
+  Status failure_;
+  bool first_plane_ = true;
+  bool at_start_code_ = false;  // after a resync: pos_ is the first byte of a plane start code
+  uint64_t resync_from_byte_ = 0;
+  int resyncs_ = 0;
+  bool end_code_seen_ = false;
+  int64_t planes_ = 0;
+  std::vector<std::string> warnings_;
+
+  CodingState state_coding_;
+  FapFrame output_;  // D's output values, kept across planes
+  PlaneSymbols symbols_;
+
+  // Timing: time = anchor_time_ + (index - anchor_index_) / fps_.
+  double fps_ = kDefaultStreamFrameRate;
+  bool saw_frame_rate_ = false;
+  double anchor_time_ = 0;
+  int64_t anchor_index_ = 0;
+  int64_t next_frame_index_ = 0;
+};
+
+struct DecodeResult {
+  FapTrack track;  // FrameForOutput of every frame; fps = the first plane's rate (30 if none)
+  std::vector<DecodedFrame> frames;
+  std::vector<std::string> warnings;
+  Status error;     // ok, or why decoding stopped (the frames before it are kept)
+  bool end_code = false;
+  uint64_t total_bits = 0;
+};
+
+// Decodes a whole stream held in memory.
+DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& options = {});
+inline DecodeResult DecodeStream(std::string_view bytes, const DecoderOptions& options = {}) {
+  return DecodeStream(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()),
+                      options);
+}
+
+}  // namespace fba::codec

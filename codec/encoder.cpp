@@ -1,0 +1,356 @@
+#include "codec/encoder.h"
+
+#include <cmath>
+#include <utility>
+
+namespace fba::codec {
+namespace {
+
+// Where D's nextbits_bytealigned() looks from position x: the next byte boundary, or one whole
+// byte further when x is already aligned (§1.2).
+uint64_t PeekWindow(uint64_t x) { return (x % 8 == 0) ? x + 8 : (x + 7) / 8 * 8; }
+
+}  // namespace
+
+Result<Encoder> Encoder::Create(const EncoderOptions& options) {
+  if (options.fap_quant < 0 || options.fap_quant > kMaxFapQuant)
+    return InvalidArgument("fap_quant " + std::to_string(options.fap_quant) + " is outside 0..31");
+  if (options.intra_period < 1)
+    return InvalidArgument("intra period " + std::to_string(options.intra_period) + " must be at least 1 frame");
+  if (options.partial_mask_type != kGroupMask && options.partial_mask_type != kGroupMaskInterpolate)
+    return InvalidArgument("partial mask type must be 1 or 2");
+  TemporalHeader probe;
+  if (!(options.fps > 0)) return InvalidArgument("frame rate " + std::to_string(options.fps) + " must be positive");
+  if (options.send_frame_rate) FBA_RETURN_IF_ERROR(SetFrameRate(options.fps, probe));
+  Encoder enc(options);
+  enc.out_.PutBits(kObjectStartCode, 32);
+  return enc;
+}
+
+std::string Encoder::FrameLabel(const PendingFrame& f) const {
+  return options_.source_name + ": frame " + std::to_string(f.number);
+}
+
+Status Encoder::AddFrame(const FapFrame& frame, const FrameExtras& extras) {
+  if (finished_) return InvalidArgument("encoder: frame added after Finish()");
+  if (extras.frames_to_skip < 0 || extras.frames_to_skip > kMaxFramesToSkip)
+    return InvalidArgument("encoder: frames_to_skip " + std::to_string(extras.frames_to_skip) + " is out of range");
+  pending_.push_back({frame, extras, frames_added_++});
+  return EncodeBuffered(false);
+}
+
+Status Encoder::Finish() {
+  if (finished_) return Status::Ok();
+  if (frames_added_ == 0) return InvalidArgument(options_.source_name + ": no frames to encode (a stream needs a plane)");
+  FBA_RETURN_IF_ERROR(EncodeBuffered(true));
+  out_.StuffToByteBoundary();
+  out_.PutBits(kEndCode, 32);
+  CheckReadAhead(true);
+  finished_ = true;
+  return Status::Ok();
+}
+
+std::vector<uint8_t> Encoder::TakeBytes() {
+  uint64_t limit = out_.position();
+  for (const SegmentEnd& c : open_checks_) limit = std::min(limit, c.bit);
+  return out_.TakeCompleteBytesBefore(limit);
+}
+
+// ---------------------------------------------------------------------------------------
+// Period planning
+
+Status Encoder::EncodeBuffered(bool flush_all) {
+  for (;;) {
+    FBA_RETURN_IF_ERROR(ExtendPlan());
+    if (plan_.length == 0) return Status::Ok();
+    // A period is encoded once it is complete and we know whether a frame follows it (the last
+    // plane of the stream gets special care), or when flushing.
+    const bool known_follow = pending_.size() > plan_.length;
+    if (!flush_all && !(plan_.closed && known_follow)) return Status::Ok();
+    FBA_RETURN_IF_ERROR(EncodePeriod(/*last_of_stream=*/!known_follow));
+  }
+}
+
+Status Encoder::ExtendPlan() {
+  const int q = options_.fap_quant;
+  while (plan_.length < pending_.size() && !plan_.closed) {
+    const PendingFrame& f = pending_[plan_.length];
+    if (plan_.length == 0) {
+      // The limits a value must fit: code 31 when the encoder sends the sets, D's defaults (as
+      // D will hold them at this plane) when it does not.
+      plan_.limits = state_.ranges;
+      plan_.limits.BeginIntraPlane(q);
+      if (options_.ranges != RangeChoice::kDefaults) {
+        MinMaxSets widest;
+        widest.present = {true, true, true, true};
+        for (auto& set : widest.codes) set.fill(kMaxRangeCode);
+        plan_.limits.ApplyMinMax(widest, f.frame.mask, q);
+      }
+      plan_.recon = state_.recon;
+      plan_.pred_min.fill(0);
+      plan_.pred_max.fill(0);
+      CodingState probe;
+      probe.ranges = plan_.limits;
+      probe.mask = f.frame.mask;
+      probe.fap_quant = q;
+      for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+        if (f.frame.has(fap)) probe.active_low.push_back(static_cast<uint8_t>(fap));
+      probe.recon = plan_.recon;
+      PlaneSymbols symbols;
+      if (Status st = FrameToSymbols(f.frame, true, probe, symbols, FrameLabel(f)); !st.ok())
+        return Status(st.code(), st.message() + " (no 5-bit range code reaches it at fap_quant " +
+                                     std::to_string(q) + ")");
+      for (const uint8_t fap : probe.active_low)
+        plan_.intra_level[fap] = LowLevelLevel(fap, f.frame.value(fap), true, q, plan_.recon);
+      plan_.recon = probe.recon;
+      plan_.length = 1;
+      continue;
+    }
+    if (plan_.length >= std::min(plan_.max_length, static_cast<size_t>(options_.intra_period)) || f.frame.mask != pending_[0].frame.mask ||
+        f.extras.force_intra || !PredictedFrameFits(f.frame)) {
+      plan_.closed = true;
+      break;
+    }
+    ++plan_.length;
+  }
+  return Status::Ok();
+}
+
+bool Encoder::PredictedFrameFits(const FapFrame& frame) {
+  const int q = options_.fap_quant;
+  Reconstruction trial = plan_.recon;
+  std::array<int64_t, kNumFaps + 1> levels{};
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!frame.has(fap)) continue;
+    const int64_t level = LowLevelLevel(fap, frame.value(fap), false, q, trial);
+    if (!plan_.limits.pred(fap).contains(level)) return false;
+    if (!ApplyLowLevelLevel(fap, level, false, q, trial).ok()) return false;
+    levels[static_cast<size_t>(fap)] = level;
+  }
+  const std::array<int, kNumHighLevel> high = HighLevelValues(frame);
+  for (int k = 0; k < kNumHighLevel; ++k) {
+    if (!frame.has(k <= kVisemeBlend ? 1 : 2)) continue;
+    int symbol = 0;
+    if (!HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, plan_.limits.high_level_bound(), q, trial, symbol)
+             .ok())
+      return false;
+  }
+  plan_.recon = trial;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!frame.has(fap)) continue;
+    plan_.pred_min[static_cast<size_t>(fap)] = std::min(plan_.pred_min[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
+    plan_.pred_max[static_cast<size_t>(fap)] = std::max(plan_.pred_max[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
+  }
+  return true;
+}
+
+IntraFaceHeader Encoder::ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const {
+  IntraFaceHeader face;
+  face.fap_quant = options_.fap_quant;
+  face.mask = mask;
+  face.mask_type = ChooseMaskTypes(mask, options_.partial_mask_type, options_.explicit_full_groups);
+  if (options_.ranges == RangeChoice::kDefaults) return face;  // no sets: D's defaults
+  face.minmax.present = {true, true, true, true};  // interop rule (§5.4): all four, every masked FAP
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+    const size_t f = static_cast<size_t>(fap);
+    auto code = [&](int64_t magnitude) {
+      return static_cast<uint8_t>(options_.ranges == RangeChoice::kFull
+                                      ? kMaxRangeCode
+                                      : SmallestRangeCode(std::max<int64_t>(0, magnitude), options_.fap_quant));
+    };
+    face.minmax.codes[kIntraMax][f] = code(plan.intra_level[f]);
+    face.minmax.codes[kIntraMin][f] = code(-plan.intra_level[f]);
+    face.minmax.codes[kPredMax][f] = code(plan.pred_max[f]);
+    face.minmax.codes[kPredMin][f] = code(-plan.pred_min[f]);
+  }
+  return face;
+}
+
+// ---------------------------------------------------------------------------------------
+// Writing planes
+
+Status Encoder::EncodePeriod(bool last_of_stream) {
+  const size_t length = plan_.length;
+  const IntraFaceHeader face = ChooseIntraHeader(plan_, pending_[0].frame.mask);
+  std::vector<SegmentEnd> ends;
+  size_t done = 0;
+  for (size_t i = 0; i < length; ++i) {
+    const PendingFrame& f = pending_[i];
+    const bool intra = i == 0;
+    // The plane just before a start code (or before the end code) must reach past D's peek
+    // window; otherwise D's peek at its start finds that code and skips it.
+    const bool guard = !intra && i + 1 == length && (last_of_stream || options_.plane_start_codes);
+    CodingState saved;
+    if (guard) saved = state_;
+    BitWriter plane;
+    ends.clear();
+    FBA_RETURN_IF_ERROR(EncodePlane(f, intra ? &face : nullptr, plane, ends));
+    if (guard && PeekWindow(out_.position()) == PeekWindow(out_.position() + plane.position())) {
+      state_ = std::move(saved);
+      // Re-send this frame as an intra plane of its own (long enough by construction), unless
+      // it cannot be intra-coded; then keep the P plane and say so.
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(i));
+      plan_ = PeriodPlan{};
+      plan_.max_length = 1;
+      const Status fits = ExtendPlan();
+      if (fits.ok() && plan_.length == 1) {
+        ++short_plane_intras_;
+        PendingFrame g = pending_[0];
+        const IntraFaceHeader single_face = ChooseIntraHeader(plan_, g.frame.mask);
+        BitWriter intra_plane;
+        ends.clear();
+        FBA_RETURN_IF_ERROR(EncodePlane(g, &single_face, intra_plane, ends));
+        AppendPlane(intra_plane, ends, g, true, /*want_start_code=*/false);
+        pending_.erase(pending_.begin());
+        plan_ = PeriodPlan{};
+        return Status::Ok();
+      }
+      // Fall back: the original P plane.
+      plan_ = PeriodPlan{};
+      ends.clear();
+      plane = BitWriter{};
+      FBA_RETURN_IF_ERROR(EncodePlane(pending_[0], nullptr, plane, ends));
+      warnings_.push_back(FrameLabel(pending_[0]) + ": plane of " + std::to_string(plane.position()) +
+                          " bits lies inside one byte window before a start or end code; the reference decoder "
+                          "may skip it");
+      AppendPlane(plane, ends, pending_[0], false, false);
+      pending_.erase(pending_.begin());
+      return Status::Ok();
+    }
+    AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes);
+    ++done;
+  }
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(done));
+  plan_ = PeriodPlan{};
+  return Status::Ok();
+}
+
+Status Encoder::EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
+                            std::vector<SegmentEnd>& ends) {
+  const bool intra = face != nullptr;
+  PlaneHeader h;
+  h.is_intra = intra;
+  h.object_mask = kObjectMaskFaps;
+  h.temporal.skip_frames = f.extras.frames_to_skip > 0;
+  h.temporal.frames_to_skip = f.extras.frames_to_skip;
+  const int64_t frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  if (intra) {
+    // Random-access points (plane start codes) and the first plane carry the frame rate; an
+    // intra plane forced mid-stream (mask change, range) keeps the rate D already has.
+    const bool access_point = first_plane_ || options_.plane_start_codes;
+    if (options_.send_frame_rate && access_point) FBA_RETURN_IF_ERROR(SetFrameRate(options_.fps, h.temporal));
+    const double t = options_.start_time_seconds + static_cast<double>(frame_index) / options_.fps;
+    const double whole = std::round(t);
+    // Time codes only where they tell a decoder something: at access points whose time is a
+    // whole second, and at a first plane that does not start at 00:00:00.
+    const bool on_second = std::fabs(t - whole) < 1e-6;
+    const bool wanted = first_plane_ ? t >= 1.0 - 1e-6 || options_.plane_start_codes : access_point && on_second;
+    if (options_.send_time_codes && wanted && whole >= 0 && whole < 32.0 * 3600.0) {
+      const int64_t secs = first_plane_ ? static_cast<int64_t>(std::floor(t + 1e-6)) : static_cast<int64_t>(whole);
+      h.temporal.has_time_code = true;
+      h.temporal.time_code_hours = static_cast<int>(secs / 3600);
+      h.temporal.time_code_minutes = static_cast<int>(secs / 60 % 60);
+      h.temporal.time_code_seconds = static_cast<int>(secs % 60);
+    }
+    h.face = *face;
+  }
+  WriteVisitor fixed(plane);
+  FBA_RETURN_IF_ERROR(VisitPlaneHeader(fixed, h));
+  if (intra) state_.ApplyIntraHeader(h.face);
+  PlaneSymbols symbols;
+  FBA_RETURN_IF_ERROR(FrameToSymbols(f.frame, intra, state_, symbols, FrameLabel(f)));
+  AcWriteVisitor coded(plane, &ends);
+  return VisitPlaneData(coded, state_.mask, state_.active_low, intra, state_.models, symbols);
+}
+
+bool Encoder::MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const {
+  const uint64_t window = PeekWindow(at) - at;  // offset of D's peek inside this plane
+  if (plane.position() <= window) return false;  // the window lies past this plane: checked with the next
+  const uint64_t known = std::min<uint64_t>(32, plane.position() - window);
+  uint32_t bits = 0;
+  for (uint64_t i = 0; i < known; ++i) bits = (bits << 1) | plane.BitAt(window + i);
+  for (const uint32_t code : {kEndCode, kPlaneStartCode, kOldPlaneStartCode})
+    if ((code >> (32 - known)) == bits) return true;
+  return false;
+}
+
+void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
+                          bool want_start_code) {
+  const uint64_t at = out_.position();
+  bool start_code = want_start_code;
+  if (!start_code && MayPoseAsStartCode(plane, at)) {
+    start_code = true;
+    ++emulation_start_codes_;
+  }
+  // A start code right behind a plane that ends inside its own peek window would be seen from
+  // that plane's start, and D would skip the plane.
+  if (start_code && !first_plane_ && !last_plane_had_start_code_ && PeekWindow(last_plane_start_) == PeekWindow(at)) {
+    start_code = false;
+    warnings_.push_back(FrameLabel(f) + ": plane start code omitted: the previous plane is shorter than D's peek window");
+  }
+  if (start_code) {
+    out_.StuffToByteBoundary();
+    out_.PutBits(kPlaneStartCode, 32);
+  }
+  const uint64_t body = out_.position();
+  out_.Append(plane);
+  for (const SegmentEnd& e : ends) open_checks_.push_back({body + e.bit, e.trailing_zeros});
+  EncodedPlane info;
+  info.frame = f.number;
+  info.frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  info.intra = intra;
+  info.start_code = start_code;
+  info.bit_offset = at;
+  info.bits = out_.position() - at;
+  planes_.push_back(info);
+  next_frame_index_ = info.frame_index + 1;
+  last_plane_start_ = at;
+  last_plane_had_start_code_ = start_code;
+  first_plane_ = false;
+  CheckReadAhead(false);
+}
+
+void Encoder::CheckReadAhead(bool final) {
+  const uint64_t end = out_.position();
+  size_t kept = 0;
+  for (const SegmentEnd& c : open_checks_) {
+    if (!final && c.bit + kDecoderRewindBits > end) {
+      open_checks_[kept++] = c;
+      continue;
+    }
+    // §6.5 exact test: D's zero counter continues from the segment's trailing zeros into the
+    // 14 raw bits that follow; reaching 22 before one of them is the read-ahead case.
+    int run = c.trailing_zeros;
+    bool hit = false;
+    for (uint64_t i = 0; i < kDecoderRewindBits && c.bit + i < end; ++i) {
+      if (run == kStuffingZeroRun) {
+        hit = true;
+        break;
+      }
+      run = out_.BitAt(c.bit + i) ? 0 : run + 1;
+    }
+    if (hit) {
+      ++read_ahead_cases_;
+      warnings_.push_back(options_.source_name + ": bit " + std::to_string(c.bit) + ": arithmetic segment ends with " +
+                          std::to_string(c.trailing_zeros) +
+                          " zeros and D's read-ahead reaches 22 zeros (fba-bitstream.md §6.5); the reference decoder "
+                          "misreads this stream, this toolkit's decoder reads it as meant");
+    }
+  }
+  open_checks_.resize(kept);
+}
+
+Result<EncodedStream> EncodeTrack(const FapTrack& track, EncoderOptions options, bool use_track_fps) {
+  if (use_track_fps && track.fps > 0) options.fps = track.fps;
+  FBA_ASSIGN_OR_RETURN(Encoder enc, Encoder::Create(options));
+  for (const FapFrame& frame : track.frames) FBA_RETURN_IF_ERROR(enc.AddFrame(frame));
+  FBA_RETURN_IF_ERROR(enc.Finish());
+  EncodedStream out;
+  out.bytes = enc.TakeBytes();
+  out.planes = enc.planes();
+  out.warnings = enc.warnings();
+  return out;
+}
+
+}  // namespace fba::codec

@@ -1,0 +1,145 @@
+// FAP stream encoder (predictive mode), frame at a time. Frames are buffered for one intra
+// period so the encoder can send the smallest range codes that hold every value of the period
+// (the alphabet sizes drive the bitrate); output bytes can be taken as they are produced.
+#pragma once
+
+#include <cstdint>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "codec/bit_io.h"
+#include "codec/coding_state.h"
+#include "codec/plane_data.h"
+#include "codec/syntax.h"
+#include "fba/fap_track.h"
+#include "fba/status.h"
+
+namespace fba::codec {
+
+// How the min/max sets of an intra plane are chosen.
+enum class RangeChoice : uint8_t {
+  kTight,     // smallest codes holding the period's intra levels and closed-loop P levels
+  kFull,      // code 31 everywhere (E's API default; the "naive" stream)
+  kDefaults,  // send no min/max sets; code within D's default ranges (§5.4), tracked exactly
+};
+
+struct EncoderOptions {
+  int fap_quant = 1;            // 0..31; 0 = lossless
+  int intra_period = 1000;      // at most this many frames (the intra plane included) per intra period
+  bool plane_start_codes = false;  // a plane start code before every intra plane (random access)
+  RangeChoice ranges = RangeChoice::kTight;
+  double fps = 25.0;            // sent in every intra plane
+  bool send_frame_rate = true;
+  // A time code in every intra plane whose frame time (start_time + index / fps) is a whole
+  // second; the first plane always gets one.
+  bool send_time_codes = true;
+  double start_time_seconds = 0;
+  // Syntax variants, for conformance coverage: type 2 instead of 1 for partial groups; type 1
+  // with all bits set instead of type 3 for full groups.
+  int partial_mask_type = kGroupMask;
+  bool explicit_full_groups = false;
+  std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
+};
+
+// Per-frame extras of the frame-at-a-time API.
+struct FrameExtras {
+  int64_t frames_to_skip = 0;  // frames skipped before this one (skip_frames, §1.2)
+  bool force_intra = false;
+};
+
+struct EncodedPlane {
+  int64_t frame = 0;        // input frame number (0-based count of AddFrame calls)
+  int64_t frame_index = 0;  // frame slot including skipped frames
+  bool intra = false;
+  bool start_code = false;
+  uint64_t bit_offset = 0;
+  uint64_t bits = 0;
+};
+
+class Encoder {
+ public:
+  static Result<Encoder> Create(const EncoderOptions& options);
+
+  // Queues a frame. Complete intra periods are encoded as soon as they are known; an error
+  // (a value no range code can represent, ...) names the FAP, frame and value.
+  Status AddFrame(const FapFrame& frame, const FrameExtras& extras = {});
+  // Encodes what is buffered, then the stuffing and the end code. No frames after it.
+  Status Finish();
+
+  // Complete bytes produced so far. Bytes still needed for a pending check stay behind.
+  std::vector<uint8_t> TakeBytes();
+
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  const std::vector<EncodedPlane>& planes() const { return planes_; }
+  uint64_t bits_written() const { return out_.position(); }
+  // Segment ends that D would misread (§6.5 read-ahead case); each also gives a warning.
+  int read_ahead_cases() const { return read_ahead_cases_; }
+  // Plane start codes added so the next plane's bits cannot pose as a start or end code at
+  // D's byte-aligned peek (a guard; never seen in practice).
+  int emulation_start_codes() const { return emulation_start_codes_; }
+  // P frames sent as intra planes because a P plane that short would let D's peek skip it.
+  int short_plane_intras() const { return short_plane_intras_; }
+  const EncoderOptions& options() const { return options_; }
+
+ private:
+  struct PendingFrame {
+    FapFrame frame;
+    FrameExtras extras;
+    int64_t number = 0;
+  };
+  // The open intra period: how many pending frames it holds, whether it is complete, and the
+  // level extremes the tight range choice needs (closed-loop, so they match the coding).
+  struct PeriodPlan {
+    size_t length = 0;
+    size_t max_length = SIZE_MAX;
+    bool closed = false;
+    Reconstruction recon;
+    RangeState limits;  // the ranges a frame must fit for the period to go on
+    std::array<int64_t, kNumFaps + 1> intra_level{};
+    std::array<int64_t, kNumFaps + 1> pred_min{};
+    std::array<int64_t, kNumFaps + 1> pred_max{};
+  };
+  explicit Encoder(const EncoderOptions& options) : options_(options) {}
+  Status EncodeBuffered(bool flush_all);
+  Status ExtendPlan();
+  bool PredictedFrameFits(const FapFrame& frame);
+  Status EncodePeriod(bool last_of_stream);
+  IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;
+  Status EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
+                     std::vector<SegmentEnd>& ends);
+  void AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
+                   bool want_start_code);
+  bool MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const;
+  void CheckReadAhead(bool final);
+  std::string FrameLabel(const PendingFrame& f) const;
+
+  EncoderOptions options_;
+  BitWriter out_;
+  CodingState state_;
+  std::vector<PendingFrame> pending_;
+  PeriodPlan plan_;
+  int64_t frames_added_ = 0;
+  int64_t next_frame_index_ = 0;  // frame slot of the next plane
+  bool finished_ = false;
+  bool first_plane_ = true;
+  uint64_t last_plane_start_ = 32;
+  bool last_plane_had_start_code_ = false;
+  std::vector<SegmentEnd> open_checks_;  // segment ends whose 14 following bits are not all written
+  std::vector<EncodedPlane> planes_;
+  std::vector<std::string> warnings_;
+  int read_ahead_cases_ = 0;
+  int emulation_start_codes_ = 0;
+  int short_plane_intras_ = 0;
+};
+
+struct EncodedStream {
+  std::vector<uint8_t> bytes;
+  std::vector<EncodedPlane> planes;
+  std::vector<std::string> warnings;
+};
+
+// Encodes a whole track; options.fps is replaced by the track's fps when `use_track_fps`.
+Result<EncodedStream> EncodeTrack(const FapTrack& track, EncoderOptions options, bool use_track_fps = true);
+
+}  // namespace fba::codec

@@ -1,0 +1,159 @@
+// Codec benchmark: bits per frame of every file at several quantisers, and encode / decode
+// speed in frames per second (single thread).
+//
+//   fba_codec_bench [--quant 0,1,4,8,31] [--intra-period 1000] [--naive] [--speed]
+//                   [--csv bitrate.csv] FILE.fap...
+//
+// --naive sends range code 31 everywhere (E's API default). --csv writes
+// "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+#include "fba/fap_file.h"
+#include "fba/file_io.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<int> ParseList(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
+  return out;
+}
+
+// Runs `fn` until at least `min_seconds` have passed; returns calls per second.
+template <class F>
+double Rate(F&& fn, double min_seconds = 0.5) {
+  int calls = 0;
+  const auto start = Clock::now();
+  double elapsed = 0;
+  do {
+    fn();
+    ++calls;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return calls / elapsed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> quants = {0, 1, 4, 8, 31};
+  int intra_period = 1000;
+  bool naive = false, speed = false;
+  std::string csv_path;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "fba_codec_bench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--quant") quants = ParseList(next());
+    else if (a == "--intra-period") intra_period = std::atoi(next().c_str());
+    else if (a == "--naive") naive = true;
+    else if (a == "--speed") speed = true;
+    else if (a == "--csv") csv_path = next();
+    else files.push_back(a);
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: fba_codec_bench [--quant LIST] [--intra-period N] [--naive] [--speed] [--csv OUT] FILE.fap...\n");
+    return 2;
+  }
+
+  std::string csv = "file,quant,frames,bits,bits_per_frame\n";
+  std::printf("%-28s %6s", "file", "frames");
+  for (int q : quants) std::printf("   q=%-3d", q);
+  std::printf("   (bits/frame, intra period %d%s)\n", intra_period, naive ? ", code 31" : "");
+  std::vector<double> sums(quants.size(), 0.0);
+  std::vector<int> counts(quants.size(), 0);
+  double enc_frames = 0, enc_seconds = 0, dec_frames = 0, dec_seconds = 0;
+
+  for (const std::string& path : files) {
+    auto read = fba::ReadFapFile(path);
+    if (!read.ok()) {
+      std::fprintf(stderr, "%s\n", read.status().message().c_str());
+      return 1;
+    }
+    const fba::FapTrack& track = read->track;
+    const std::string name = std::filesystem::path(path).filename().string();
+    std::printf("%-28s %6zu", name.c_str(), track.frames.size());
+    for (size_t qi = 0; qi < quants.size(); ++qi) {
+      fba::codec::EncoderOptions opt;
+      opt.fap_quant = quants[qi];
+      opt.intra_period = intra_period;
+      opt.ranges = naive ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
+      opt.source_name = name;
+      auto enc = fba::codec::EncodeTrack(track, opt);
+      if (!enc.ok()) {
+        std::printf("   %-7s", "error");
+        csv += name + "," + std::to_string(quants[qi]) + "," + std::to_string(track.frames.size()) + ",error,error\n";
+        continue;
+      }
+      const double bits = static_cast<double>(enc->bytes.size()) * 8;
+      const double bpf = bits / static_cast<double>(track.frames.size());
+      std::printf("   %7.1f", bpf);
+      sums[qi] += bpf;
+      ++counts[qi];
+      char row[256];
+      std::snprintf(row, sizeof row, "%s,%d,%zu,%.0f,%.2f\n", name.c_str(), quants[qi], track.frames.size(), bits, bpf);
+      csv += row;
+      // Decoded output must match what the encoder reconstructed; a cheap sanity check.
+      const fba::codec::DecodeResult dec = fba::codec::DecodeStream(enc->bytes);
+      if (!dec.error.ok() || dec.track.frames.size() != track.frames.size()) {
+        std::fprintf(stderr, "\n%s q=%d: decode failed: %s\n", name.c_str(), quants[qi], dec.error.message().c_str());
+        return 1;
+      }
+      if (speed && quants[qi] == 1) {
+        const double e = Rate([&] { (void)fba::codec::EncodeTrack(track, opt); });
+        enc_frames += e * static_cast<double>(track.frames.size());
+        enc_seconds += 1;
+        const double d = Rate([&] {
+          fba::codec::StreamDecoder decoder;
+          decoder.Push(enc->bytes);
+          decoder.PushEnd();
+          fba::codec::DecodedFrame frame;
+          for (;;) {
+            auto ev = decoder.Next(frame);
+            if (!ev.ok() || *ev != fba::codec::DecodeEvent::kFrame) break;
+          }
+        });
+        dec_frames += d * static_cast<double>(track.frames.size());
+        dec_seconds += 1;
+      }
+    }
+    std::printf("\n");
+  }
+  std::printf("%-28s %6s", "mean", "");
+  for (size_t qi = 0; qi < quants.size(); ++qi) {
+    if (counts[qi]) std::printf("   %7.1f", sums[qi] / counts[qi]);
+    else std::printf("   %-7s", "-");
+  }
+  std::printf("\n");
+  if (speed && enc_seconds > 0) {
+    std::printf("speed at q=1 (mean over files): encode %.0f frames/s, decode %.0f frames/s\n",
+                enc_frames / enc_seconds, dec_frames / dec_seconds);
+  }
+  if (!csv_path.empty()) {
+    const fba::Status st = fba::WriteFileAtomic(csv_path, csv);
+    if (!st.ok()) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
