@@ -4,6 +4,7 @@ add_library(fba_core
   fapu.cpp
   fap_file.cpp
   file_io.cpp
+  track_metrics.cpp
 )
 target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
 

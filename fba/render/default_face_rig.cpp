@@ -52,6 +52,11 @@ class RigBuilder {
       if (std::fabs(g_.t_knots[r] - t) < std::fabs(g_.t_knots[best] - t)) best = r;
     return best;
   }
+  // Brow feature points' columns (inner, middle, outer), on the grid.
+  double BrowS(int k) const {
+    static constexpr double kBrowS[3] = {0.16, 0.40, 0.62};
+    return std::fabs(g_.s_knots[static_cast<size_t>(Col(kBrowS[k]))]);
+  }
   uint32_t Skin(int r, int c) const { return g_.skin_index[static_cast<size_t>(r * g_.cols() + c)]; }
   uint32_t LowerLip(int c) const {
     for (const SkinVertex& v : g_.skin)
@@ -92,12 +97,8 @@ class RigBuilder {
       Put(Fp(3, 7 + e), Skin(er, g_.eye_cols[e][0]));
       Put(Fp(3, 11 + e), Skin(er, g_.eye_cols[e][1]));
     }
-    const double brow_s[3] = {0.16, 0.40, 0.62};
     for (int k = 0; k < 3; ++k)
-      for (int e = 0; e < 2; ++e) {
-        const double s = e == 0 ? brow_s[k] : -brow_s[k];
-        Put(Fp(4, 1 + 2 * k + e), Skin(Row(BrowCenterT(brow_s[k])), Col(s)));
-      }
+      for (int e = 0; e < 2; ++e) Put(Fp(4, 1 + 2 * k + e), Skin(g_.brow_row, Col(e == 0 ? BrowS(k) : -BrowS(k))));
     for (int e = 0; e < 2; ++e) {
       const double side = e == 0 ? 1 : -1;
       Put(Fp(5, 1 + e), Skin(Row(-0.40), Col(side * 0.55)));
@@ -168,7 +169,8 @@ class RigBuilder {
     const bool inside = v.col > g_.mouth_right_col && v.col < g_.mouth_left_col;
     const bool upper = dr > 0 || (dr == 0 && !v.lower_lip && inside);
     const bool lower = dr < 0 || v.lower_lip;
-    const double sc = L_.mouth_s, half = 0.5 * sc;
+    // Hats peak exactly on the feature points' columns.
+    const double sc = L_.mouth_s, half = g_.s_knots[static_cast<size_t>(Col(0.5 * L_.mouth_s))];
     // Along the lip: hats at the middle, the mid-points and the corners; past the corners the
     // corner hat fades into the cheek.
     const double h_mid = Hat(v.s, -half, 0, half);
@@ -252,10 +254,12 @@ class RigBuilder {
     if (v.s != 0) {
       // Toward the midline the inner brow's pull fades out, gently enough (slope < 1 over the
       // ranges the FAPs use) that squeezing the brows never folds the skin between them.
-      const double h_in_raise = (a <= 0.16 ? 1.0 : Hat(a, 0.0, 0.16, 0.40)) * SmoothStep(0.02, 0.12, a);
-      const double h_in = (a <= 0.16 ? 1.0 : Hat(a, 0.0, 0.16, 0.40)) * SmoothStep(0.0, 0.16, a);
-      const double h_mid = Hat(a, 0.16, 0.40, 0.62);
-      const double h_out = (a >= 0.62 ? 1.0 : Hat(a, 0.40, 0.62, 1.0)) * SmoothStep(0.88, 0.70, a);
+      const double b0 = BrowS(0), b1 = BrowS(1), b2 = BrowS(2);
+      const double inner = a <= b0 ? 1.0 : Hat(a, 0.0, b0, b1);
+      const double h_in_raise = inner * SmoothStep(0.02, 0.12, a);
+      const double h_in = inner * SmoothStep(0.0, b0, a);
+      const double h_mid = Hat(a, b0, b1, b2);
+      const double h_out = (a >= b2 ? 1.0 : Hat(a, b1, b2, 1.0)) * SmoothStep(b2 + 0.26, b2 + 0.08, a);
       const double d = v.t - BrowCenterT(std::clamp(a, 0.13, 0.67));
       const double vertical = d >= 0 ? SmoothStep(0.30, 0.03, d) : SmoothStep(-0.115, -0.03, d);
       Move(31 + e, v.vertex, h_in_raise * vertical);
@@ -267,7 +271,7 @@ class RigBuilder {
         return Bump(std::hypot((v.s - c.s) / rs, (v.t - c.t) / rt));
       };
       Move(39 + e, v.vertex, near(Fp(5, 1 + e), 0.30, 0.25));
-      Move(41 + e, v.vertex, near(Fp(5, 3 + e), 0.28, 0.22));
+      Move(41 + e, v.vertex, near(Fp(5, 3 + e), 0.28, 0.18));
       Move(61 + e, v.vertex, near(Fp(9, 1 + e), 0.10, 0.09));
     }
     const SkinVertex& tip = cached_.at(9 * 16 + 3);
@@ -376,7 +380,11 @@ void BuildRig(FaceModel& model, const HeadGrid& grid, const PartVertices& parts)
     model.eyes[e] = eye;
   }
   RigBuilder(model, grid, parts).Build();
-  if (auto chin = model.feature_vertex({2, 1})) model.jaw->chin_distance = Length(model.positions[*chin] - model.jaw->hinge);
+  if (auto chin = model.feature_vertex({2, 1})) {
+    const Vec3f arm = model.positions[*chin] - model.jaw->hinge;
+    model.jaw->chin_distance = Length(arm);
+    model.jaw->chin_angle = static_cast<float>(std::atan2(arm.z, -arm.y));
+  }
 }
 
 }  // namespace fba::render::detail

@@ -1,5 +1,6 @@
 #include "fba/render/deform.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fba::render {
@@ -19,6 +20,17 @@ void Blend(const std::vector<WeightedVertex>& group, const Mat3& r, Vec3f pivot,
     const Vec3f turned = pivot + r * (v - pivot);
     v = w.weight >= 1.0f ? turned : v + (turned - v) * w.weight;
   }
+}
+
+// The jaw angle that lowers the chin by `drop` (FAP 3 is the chin's vertical displacement):
+// the chin sits at `chin_distance` from the hinge, `chin_angle` in front of straight down, and
+// turning by a lowers it by L (cos(b - a) - cos b). Past the lowest point the arc goes on.
+double JawAngle(const JawRig& jaw, double drop) {
+  if (drop == 0) return 0;
+  const double l = jaw.chin_distance, b = jaw.chin_angle;
+  const double c = std::cos(b) + drop / l;
+  if (c > 1) return b + (drop - l * (1 - std::cos(b))) / l;
+  return b - std::acos(std::max(-1.0, c));
 }
 
 }  // namespace
@@ -58,15 +70,17 @@ void Deformer::Pose(const FapValues& values, std::vector<Vec3f>& out) const {
       const Mat3 r = RotationYawPitchRoll(yaw, pitch, 0);
       for (uint32_t v : eye.eyeball) out[v] = center + r * (out[v] - center);
     }
-    const float keep = eye.radius + eye.lid_clearance;
+    // Lids slide over the ball: a lid vertex never comes closer to the centre than
+    // radius + clearance, nor than it was at rest (so the neutral face is left as it is).
     for (uint32_t v : eye.lids) {
       const Vec3f d = out[v] - center;
       const float len = Length(d);
+      const float keep = std::min(eye.radius + eye.lid_clearance, Length(m.positions[v] - eye.center));
       if (d.z > 0 && len < keep && len > 0) out[v] = center + d * (keep / len);
     }
   }
   if (m.jaw) {
-    const double angle = Value(values, 3) * m.units.of(Fap(3).unit) / m.jaw->chin_distance;
+    const double angle = JawAngle(*m.jaw, Value(values, 3) * m.units.of(Fap(3).unit));
     if (angle != 0) Blend(m.jaw->vertices, RotationYawPitchRoll(0, angle, 0), m.jaw->hinge, out);
   }
   const double yaw = Angle(values, 49), pitch = Angle(values, 48), roll = Angle(values, 50);

@@ -69,10 +69,12 @@ struct WeightedVertex {
 };
 
 // FAP 3 (open_jaw) as a rotation of the jaw about a hinge axis parallel to x. MPEG-4 defines
-// FAP 3 as the chin's downward displacement, so the angle is value * MNS / chin_distance.
+// FAP 3 as the chin's vertical displacement, so the angle is the one that lowers feature point
+// 2.1 by value * MNS.
 struct JawRig {
   Vec3f hinge;
   float chin_distance = 1;  // hinge to feature point 2.1
+  float chin_angle = 0;     // of the hinge-to-chin arm, radians in front of straight down
   std::vector<WeightedVertex> vertices;
 };
 

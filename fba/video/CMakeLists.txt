@@ -6,5 +6,6 @@ find_package(ZLIB REQUIRED)
 
 add_library(fba_video STATIC
   png.cpp
+  video_writer.cpp
 )
 target_link_libraries(fba_video PUBLIC fba_render PRIVATE PkgConfig::FBA_FFMPEG ZLIB::ZLIB)
