@@ -164,7 +164,8 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
         return DecodeEvent::kNeedMoreData;
       }
       return Fail(ErrorAt(StatusCode::kTruncated, ctx, r.end_position(),
-                          "stream ends without the end code 0x000001B1"),
+                          "stream ends after " + std::to_string(planes_) +
+                              " planes without the end code 0x000001B1 (truncated?)"),
                   plane_start);
     }
     if (*peek == kEndCode) {

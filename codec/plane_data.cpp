@@ -41,6 +41,9 @@ Status AcReadVisitor::SymbolError(int what) const {
 Status AcReadVisitor::EndSegment() {
   uint64_t violation = 0;
   const bool ok = coder_.FinishDecoding(in_, &violation);
+  // Read-ahead past the end of the data is harmless when the segment's own bits are all there
+  // (the decoded symbols never depend on it): the next field then reports what is missing.
+  if (in_.overrun() && in_.position() <= in_.end_position()) in_.ClearOverrun();
   if (in_.overrun())
     return ErrorAt(StatusCode::kTruncated, ctx_, in_.end_position(),
                    "stream ends inside the arithmetic-coded segment that starts at bit " + std::to_string(segment_start_));

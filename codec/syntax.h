@@ -6,7 +6,8 @@
 //   v.Bits(n, field, name)   n-bit unsigned field (written from / read into `field`)
 //   v.Flag(field, name)      1-bit boolean
 //   v.Marker(name)           marker_bit, always 1
-//   v.Fail(code, message)    a syntax error at the current position
+//   v.FailAt(code, bit, msg) a syntax error about the field that starts at `bit`
+//   v.position()             the current bit position
 //   V::kReading              true for the reader (for derived fields only)
 #pragma once
 
@@ -119,6 +120,8 @@ class WriteVisitor {
     return Status::Ok();
   }
   Status Fail(StatusCode code, const std::string& message) const { return {code, "encoder: " + message}; }
+  Status FailAt(StatusCode code, uint64_t, const std::string& message) const { return Fail(code, message); }
+  uint64_t position() const { return out_.position(); }
 
  private:
   BitWriter& out_;
@@ -157,10 +160,10 @@ class ReadVisitor {
   Status Fail(StatusCode code, const std::string& message) const {
     return ErrorAt(code, ctx_, in_.position(), message);
   }
-  // The error is about the field that ended at the current position.
   Status FailAt(StatusCode code, uint64_t bit, const std::string& message) const {
     return ErrorAt(code, ctx_, bit, message);
   }
+  uint64_t position() const { return in_.position(); }
 
  private:
   BitReader& in_;
@@ -257,9 +260,10 @@ Status VisitIntraFaceHeader(V& v, IntraFaceHeader& h) {
   FBA_RETURN_IF_ERROR(v.Bits(5, h.fap_quant, "fap_quant"));
   FBA_RETURN_IF_ERROR(VisitFapMasks(v, h));
   FBA_RETURN_IF_ERROR(v.Bits(1, h.suggested_gender, "fba_suggested_gender"));
+  const uint64_t coding_type_at = v.position();
   FBA_RETURN_IF_ERROR(v.Bits(1, h.coding_type, "fba_object_coding_type"));
   if (h.coding_type != 0)
-    return v.Fail(StatusCode::kUnsupported,
+    return v.FailAt(StatusCode::kUnsupported, coding_type_at,
                   "fba_object_coding_type 1 (DCT/segment coding) is not supported; only predictive coding is");
   return VisitMinMax(v, h.mask, h.minmax);
 }
@@ -267,12 +271,14 @@ Status VisitIntraFaceHeader(V& v, IntraFaceHeader& h) {
 template <class V>
 Status VisitPlaneHeader(V& v, PlaneHeader& h) {
   FBA_RETURN_IF_ERROR(v.Flag(h.is_intra, "is_intra"));
+  const uint64_t mask_at = v.position();
   FBA_RETURN_IF_ERROR(v.Bits(2, h.object_mask, "fba_object_mask"));
   if (h.object_mask & kObjectMaskBaps)
-    return v.Fail(StatusCode::kUnsupported, "fba_object_mask " + std::to_string(h.object_mask) +
-                                                " carries body (BAP) data, which is not supported");
+    return v.FailAt(StatusCode::kUnsupported, mask_at,
+                    "fba_object_mask " + std::to_string(h.object_mask) +
+                        " carries body (BAP) data, which is not supported");
   if (h.object_mask == 0)
-    return v.Fail(StatusCode::kBitstreamError, "fba_object_mask 0: a plane with neither FAPs nor BAPs");
+    return v.FailAt(StatusCode::kBitstreamError, mask_at, "fba_object_mask 0: a plane with neither FAPs nor BAPs");
   FBA_RETURN_IF_ERROR(VisitTemporalHeader(v, h.is_intra, h.temporal));
   if (h.is_intra) FBA_RETURN_IF_ERROR(VisitIntraFaceHeader(v, h.face));
   return Status::Ok();

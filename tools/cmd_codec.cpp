@@ -1,9 +1,247 @@
+// fba encode / fba decode, and the .fba part of fba info.
+//
+//   fba encode IN.fap -o OUT.fba [--quant Q] [--intra-period N] [--start-codes] [--ranges R]
+//   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy]
+//
+// "-" reads standard input / writes standard output. decode reads its input in chunks and
+// decodes frame by frame as the bytes arrive (a pipe works). Files are written atomically.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+#include "fba/fap_file.h"
+#include "fba/file_io.h"
 #include "tools/commands.h"
 
 namespace fba::cli {
+namespace {
 
-void AddCodecCommands(CLI::App&) {}
+// Output written as it is produced: to a temporary file beside the target, renamed over it
+// by Commit(); removed if the command fails first. "-" writes standard output directly.
+class StreamedOutput {
+ public:
+  explicit StreamedOutput(const std::string& path) : path_(path) {
+    if (path == "-") {
+      file_ = stdout;
+      return;
+    }
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    temp_ = (dir / ("." + target.filename().string() + ".tmp" + std::to_string(std::random_device{}()))).string();
+    file_ = std::fopen(temp_.c_str(), "wbx");
+    if (!file_) throw CliError(path + ": cannot create output: " + std::strerror(errno));
+  }
+  ~StreamedOutput() {
+    if (file_ && file_ != stdout) {
+      std::fclose(file_);
+      std::remove(temp_.c_str());
+    }
+  }
+  StreamedOutput(const StreamedOutput&) = delete;
+  StreamedOutput& operator=(const StreamedOutput&) = delete;
 
-void PrintStreamInfo(const std::string& path) { throw CliError(path + ": .fba streams are not supported yet"); }
+  void Write(const void* data, size_t size) {
+    if (size > 0 && std::fwrite(data, 1, size, file_) != size)
+      throw CliError(path_ + ": write failed: " + std::strerror(errno));
+  }
+  void Commit() {
+    if (std::fflush(file_) != 0) throw CliError(path_ + ": write failed: " + std::strerror(errno));
+    if (file_ == stdout) return;
+    const int rc = std::fclose(file_);
+    file_ = nullptr;
+    if (rc != 0) {
+      std::remove(temp_.c_str());
+      throw CliError(path_ + ": close failed");
+    }
+    if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+      std::remove(temp_.c_str());
+      throw CliError(path_ + ": cannot rename temporary file into place: " + std::strerror(errno));
+    }
+  }
+
+ private:
+  std::string path_;
+  std::string temp_;
+  FILE* file_ = nullptr;
+};
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
+}
+
+struct EncodeArgs {
+  std::string input;
+  std::string output;
+  int quant = 1;
+  int intra_period = 1000;
+  bool start_codes = false;
+  std::string ranges = "tight";
+};
+
+void RunEncode(const EncodeArgs& a) {
+  FapReadOptions read_options;
+  auto read = ValueOrThrow(ReadFapFile(a.input, read_options));
+  PrintWarnings(read.warnings);
+  const std::string name = a.input == "-" ? "<stdin>" : a.input;
+  if (read.track.frames.empty()) throw CliError(name + ": no frames to encode");
+
+  codec::EncoderOptions opt;
+  opt.fap_quant = a.quant;
+  opt.intra_period = a.intra_period;
+  opt.plane_start_codes = a.start_codes;
+  opt.fps = read.track.fps > 0 ? read.track.fps : 25.0;
+  opt.source_name = name;
+  static const std::map<std::string, codec::RangeChoice> kRanges = {
+      {"tight", codec::RangeChoice::kTight}, {"full", codec::RangeChoice::kFull},
+      {"defaults", codec::RangeChoice::kDefaults}};
+  opt.ranges = kRanges.at(a.ranges);
+
+  auto encoder = ValueOrThrow(codec::Encoder::Create(opt));
+  StreamedOutput out(a.output);
+  for (const FapFrame& frame : read.track.frames) {
+    ThrowIfError(encoder.AddFrame(frame));
+    const std::vector<uint8_t> bytes = encoder.TakeBytes();
+    out.Write(bytes.data(), bytes.size());
+  }
+  ThrowIfError(encoder.Finish());
+  const std::vector<uint8_t> bytes = encoder.TakeBytes();
+  out.Write(bytes.data(), bytes.size());
+  out.Commit();
+  PrintWarnings(encoder.warnings());
+}
+
+struct DecodeArgs {
+  std::string input;
+  std::string output;
+  bool resync = false;
+  bool no_lr_copy = false;
+};
+
+void RunDecode(const DecodeArgs& a) {
+  const bool is_stdin = a.input == "-";
+  const std::string name = is_stdin ? "<stdin>" : a.input;
+  const int fd = is_stdin ? STDIN_FILENO : ::open(a.input.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw CliError(a.input + ": cannot open: " + std::strerror(errno));
+
+  codec::DecoderOptions opt;
+  opt.source_name = name;
+  opt.lr_copy = !a.no_lr_copy;
+  opt.resync = a.resync;
+  codec::StreamDecoder decoder(opt);
+  FapTrack track;
+  track.name = std::filesystem::path(name).stem().string();
+  codec::DecodedFrame frame;
+  std::vector<uint8_t> chunk(1 << 16);
+  Status failure;
+  bool done = false;
+  while (!done) {
+    auto ev = decoder.Next(frame);
+    if (!ev.ok()) {
+      failure = ev.status();
+      break;
+    }
+    switch (*ev) {
+      case codec::DecodeEvent::kFrame:
+        if (track.frames.empty()) track.fps = frame.plane.frame_rate;
+        track.frames.push_back(codec::FrameForOutput(frame));
+        break;
+      case codec::DecodeEvent::kEndOfStream:
+        done = true;
+        break;
+      case codec::DecodeEvent::kNeedMoreData: {
+        const ssize_t n = ::read(fd, chunk.data(), chunk.size());
+        if (n < 0) {
+          if (errno == EINTR) break;
+          failure = IoError(name + ": read failed: " + std::strerror(errno));
+          done = true;
+          break;
+        }
+        if (n == 0) decoder.PushEnd();
+        else decoder.Push(std::span<const uint8_t>(chunk.data(), static_cast<size_t>(n)));
+        break;
+      }
+    }
+  }
+  if (!is_stdin) ::close(fd);
+  PrintWarnings(decoder.warnings());
+  if (!failure.ok())
+    throw CliError(failure.message() + " (" + std::to_string(track.frames.size()) +
+                   " frames decoded before it; no output written)");
+  if (track.frames.empty()) throw CliError(name + ": stream holds no frames");
+  ThrowIfError(WriteFileAtomic(a.output, WriteFapText(track)));
+}
+
+}  // namespace
+
+void AddCodecCommands(CLI::App& app) {
+  auto enc_args = std::make_shared<EncodeArgs>();
+  CLI::App* enc = app.add_subcommand("encode", "encode a .fap track as an MPEG-4 FAP bitstream (.fba)");
+  enc->add_option("input", enc_args->input, "input .fap file ('-' for standard input)")->required();
+  enc->add_option("-o,--output", enc_args->output, "output .fba file ('-' for standard output)")->required();
+  enc->add_option("--quant", enc_args->quant, "fap_quant 0..31 (0 = lossless; default 1)")
+      ->check(CLI::Range(0, 31));
+  enc->add_option("--intra-period", enc_args->intra_period,
+                  "at most N frames per intra period (default 1000); mask changes also start one")
+      ->check(CLI::Range(1, 1 << 30));
+  enc->add_flag("--start-codes", enc_args->start_codes, "plane start code before every intra plane (random access)");
+  enc->add_option("--ranges", enc_args->ranges,
+                  "min/max choice: tight (smallest codes per period, default), full (code 31), defaults (none sent)")
+      ->check(CLI::IsMember({"tight", "full", "defaults"}));
+  enc->callback([enc_args] { RunEncode(*enc_args); });
+
+  auto dec_args = std::make_shared<DecodeArgs>();
+  CLI::App* dec = app.add_subcommand("decode", "decode an MPEG-4 FAP bitstream (.fba) to a .fap track");
+  dec->add_option("input", dec_args->input, "input .fba file ('-' for standard input)")->required();
+  dec->add_option("-o,--output", dec_args->output, "output .fap file ('-' for standard output)")->required();
+  dec->add_flag("--resync", dec_args->resync, "on a corrupt plane, skip to the next plane start code and go on");
+  dec->add_flag("--no-lr-copy", dec_args->no_lr_copy,
+                "do not copy a left/right FAP to its missing twin (on by default, as the reference decoder)");
+  dec->callback([dec_args] { RunDecode(*dec_args); });
+}
+
+void PrintStreamInfo(const std::string& path) {
+  const std::string bytes = ValueOrThrow(ReadWholeFile(path));
+  codec::DecoderOptions opt;
+  opt.source_name = path;
+  const codec::DecodeResult r = codec::DecodeStream(bytes, opt);
+  std::printf("%s: MPEG-4 FAP stream, %zu bytes\n", path.c_str(), bytes.size());
+  std::printf("%6s %8s %4s %5s %7s %5s %5s %10s\n", "plane", "frame", "type", "start", "bits", "quant", "faps",
+              "time (s)");
+  int64_t intra = 0;
+  uint64_t plane_bits = 0;
+  for (const codec::DecodedFrame& f : r.frames) {
+    const codec::PlaneInfo& p = f.plane;
+    intra += p.intra;
+    plane_bits += p.bits;
+    std::printf("%6lld %8lld %4s %5s %7llu %5d %5d %10.3f\n", static_cast<long long>(p.plane),
+                static_cast<long long>(p.frame_index), p.intra ? "I" : "P", p.start_code ? "yes" : "",
+                static_cast<unsigned long long>(p.bits), p.fap_quant, p.active_faps, p.time_seconds);
+  }
+  PrintWarnings(r.warnings);
+  const size_t frames = r.frames.size();
+  const double fps = frames ? r.frames.front().plane.frame_rate : codec::kDefaultStreamFrameRate;
+  const double total_bits = static_cast<double>(bytes.size()) * 8;
+  std::printf("total: %zu frames (%lld intra, %lld P), %.0f bits", frames, static_cast<long long>(intra),
+              static_cast<long long>(frames - static_cast<size_t>(intra)), total_bits);
+  if (frames) {
+    const double per_frame = total_bits / static_cast<double>(frames);
+    std::printf(", %.1f bits/frame (%.1f in planes), %.3f kbit/s at %.3f frames/s", per_frame,
+                static_cast<double>(plane_bits) / static_cast<double>(frames), per_frame * fps / 1000.0, fps);
+  }
+  std::printf("\n");
+  if (!r.error.ok()) throw CliError(r.error.message());
+  if (!r.end_code) throw CliError(path + ": stream has no end code");
+}
 
 }  // namespace fba::cli

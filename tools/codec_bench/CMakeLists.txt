@@ -2,3 +2,8 @@
 # meaningful speed figures). Not part of the test suite: timings never go into tests.
 add_executable(fba_codec_bench main.cpp)
 target_link_libraries(fba_codec_bench PRIVATE fba_codec fba_core)
+
+# fba_conformance_gen: regenerates conformance/vectors/ and conformance/manifest.csv from
+# conformance/vector_defs.h (see codec/README.md).
+add_executable(fba_conformance_gen conformance_gen.cpp)
+target_link_libraries(fba_conformance_gen PRIVATE fba_codec fba_core)

@@ -1,0 +1,209 @@
+// The committed conformance vectors (conformance/vectors/*.fba, conformance/manifest.csv):
+// every stream's md5, its decoded .fap md5 or its exact error, and the definitions in
+// conformance/vector_defs.h still producing the committed bytes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec/decoder.h"
+#include "codec_test_util.h"
+#include "conformance/md5.h"
+#include "conformance/vector_defs.h"
+#include "fba/fap_file.h"
+#include "fba/file_io.h"
+#include "test_support.h"
+
+namespace fba::codec {
+namespace {
+
+struct ManifestRow {
+  std::string file, expect, stream_md5, fap_md5, error, covers;
+  size_t frames = 0;
+};
+
+// Splits one CSV line with "quoted" fields ("" inside quotes is a quote).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+std::vector<ManifestRow> ReadManifest() {
+  std::ifstream in(fba::testing::SourceDir() / "conformance" / "manifest.csv");
+  std::vector<ManifestRow> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = SplitCsv(line);
+    if (f.size() != 7) {
+      ADD_FAILURE() << "bad manifest line: " << line;
+      continue;
+    }
+    rows.push_back({f[0], f[1], f[2], f[3], f[5], f[6], static_cast<size_t>(std::stoul(f[4]))});
+  }
+  return rows;
+}
+
+std::string ReadVector(const std::string& name) {
+  auto bytes = ReadWholeFile((fba::testing::SourceDir() / "conformance" / "vectors" / name).string());
+  EXPECT_TRUE(bytes.ok()) << bytes.status().message();
+  return bytes.ok() ? *bytes : std::string();
+}
+
+TEST(Conformance, EveryVectorMatchesTheManifest) {
+  const std::vector<ManifestRow> rows = ReadManifest();
+  ASSERT_GE(rows.size(), 25u);
+  for (const ManifestRow& row : rows) {
+    SCOPED_TRACE(row.file);
+    const std::string stream = ReadVector(row.file);
+    EXPECT_EQ(conformance::Md5Hex(stream), row.stream_md5);
+    DecoderOptions opt;
+    opt.source_name = row.file;
+    const DecodeResult r = DecodeStream(stream, opt);
+    EXPECT_EQ(r.track.frames.size(), row.frames);
+    if (row.expect == "ok") {
+      ASSERT_TRUE(r.error.ok()) << r.error.message();
+      EXPECT_TRUE(r.end_code);
+      EXPECT_EQ(conformance::Md5Hex(WriteFapText(r.track)), row.fap_md5);
+    } else {
+      ASSERT_EQ(row.expect, "fail");
+      EXPECT_FALSE(r.error.ok());
+      EXPECT_EQ(r.error.message(), row.error);
+    }
+  }
+}
+
+TEST(Conformance, DefinitionsReproduceTheCommittedVectors) {
+  std::map<std::string, bool> listed;
+  for (const ManifestRow& row : ReadManifest()) listed[row.file] = true;
+  const std::vector<conformance::Vector> vectors = conformance::BuildVectors();
+  EXPECT_EQ(vectors.size(), listed.size());
+  for (const conformance::Vector& v : vectors) {
+    SCOPED_TRACE(v.name);
+    EXPECT_TRUE(listed.count(v.name)) << "not in the manifest; rerun fba_conformance_gen";
+    const std::string committed = ReadVector(v.name);
+    EXPECT_TRUE(committed == std::string(v.bytes.begin(), v.bytes.end()))
+        << "encoder output changed; if intended, regenerate with fba_conformance_gen conformance/";
+  }
+}
+
+TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
+  for (const ManifestRow& row : ReadManifest()) {
+    SCOPED_TRACE(row.file);
+    const std::string stream = ReadVector(row.file);
+    DecoderOptions opt;
+    opt.source_name = row.file;
+    const DecodeResult whole = DecodeStream(stream, opt);
+    StreamDecoder dec(opt);
+    std::vector<FapFrame> frames;
+    size_t fed = 0;
+    DecodedFrame f;
+    Status error;
+    for (;;) {
+      auto ev = dec.Next(f);
+      if (!ev.ok()) {
+        error = ev.status();
+        break;
+      }
+      if (*ev == DecodeEvent::kEndOfStream) break;
+      if (*ev == DecodeEvent::kFrame) frames.push_back(FrameForOutput(f));
+      if (*ev == DecodeEvent::kNeedMoreData) {
+        if (fed < stream.size()) dec.Push(std::string_view(stream).substr(fed++, 1));
+        else dec.PushEnd();
+      }
+    }
+    EXPECT_EQ(frames, whole.track.frames);
+    EXPECT_EQ(error.message(), whole.error.message());
+  }
+}
+
+// §5.4 checked against values worked out by hand (see DefaultReloadStream).
+TEST(Conformance, DefaultRangeReloadRule) {
+  const DecodeResult r = DecodeStream(ReadVector("default_range_reload.fba"));
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  ASSERT_EQ(r.frames.size(), 3u);
+  EXPECT_EQ(r.frames[0].frame.value(3), 80);
+  EXPECT_EQ(r.frames[0].frame.value(4), 0);
+  EXPECT_FALSE(r.frames[0].plane.defaults_reloaded == false);  // the first plane always loads them
+  EXPECT_EQ(r.frames[1].frame.value(3), 480);
+  EXPECT_EQ(r.frames[1].frame.value(4), 0);
+  EXPECT_TRUE(r.frames[1].plane.defaults_reloaded);
+  EXPECT_EQ(r.frames[2].frame.value(3), 960);
+  EXPECT_EQ(r.frames[2].frame.value(4), 8);
+  EXPECT_FALSE(r.frames[2].plane.defaults_reloaded);
+}
+
+TEST(Conformance, ZeroRunVectorIsStuffed) {
+  const std::string s = ReadVector("zero_runs_stuffing.fba");
+  BitReader in(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(s.data()), s.size()));
+  int run = 0, runs_of_22 = 0, longest = 0;
+  const uint64_t before_end_code = (s.size() - 5) * 8;  // the start and end codes have 23 zeros
+  in.Seek(32);
+  while (in.position() < before_end_code) {
+    const uint32_t bit = in.ReadBit();
+    if (bit && run == 22) ++runs_of_22;
+    run = bit ? 0 : run + 1;
+    longest = std::max(longest, run);
+  }
+  EXPECT_EQ(longest, 22);
+  EXPECT_GE(runs_of_22, 10);
+}
+
+TEST(Conformance, ReadAheadVectorNeedsTheRecommendedRule) {
+  int quant = 0;
+  const FapTrack track = conformance::ReadAheadTrack(1801, &quant);
+  EncoderOptions opt;
+  opt.fap_quant = quant;
+  auto enc = EncodeTrack(track, opt);
+  ASSERT_TRUE(enc.ok());
+  ASSERT_FALSE(enc->warnings.empty());
+  EXPECT_NE(enc->warnings[0].find("read-ahead"), std::string::npos) << enc->warnings[0];
+
+  const std::string stream = ReadVector("read_ahead.fba");
+  const DecodeResult ours = DecodeStream(stream, {.lr_copy = false});
+  ASSERT_TRUE(ours.error.ok()) << ours.error.message();
+  ASSERT_EQ(quant, 0);  // lossless, so the decoded values are the input
+  testing::ExpectSameFaps(track, ours.track);
+  DecoderOptions d;
+  d.rewind = ArithCoder::Rewind::kReferenceD;
+  const DecodeResult reference = DecodeStream(stream, d);
+  EXPECT_FALSE(reference.error.ok());
+  EXPECT_LT(reference.track.frames.size(), track.frames.size());
+}
+
+TEST(Conformance, OldStartCodesAreAccepted) {
+  const DecodeResult r = DecodeStream(ReadVector("old_start_codes.fba"));
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  EXPECT_EQ(r.frames.size(), 30u);
+  EXPECT_TRUE(r.frames[10].plane.start_code);
+  bool warned = false;
+  for (const std::string& w : r.warnings) warned |= w.find("0x00000103") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+}  // namespace
+}  // namespace fba::codec

@@ -1,0 +1,75 @@
+// Writes the FAP codec conformance vectors and their manifest:
+//
+//   fba_conformance_gen OUT_DIR      (normally: conformance/)
+//
+// creates OUT_DIR/vectors/*.fba and OUT_DIR/manifest.csv. The vectors are defined in
+// conformance/vector_defs.h (shared with tests/codec/conformance_test.cpp, which checks the
+// committed files against the same definitions). For every vector the manifest records the
+// md5 of the stream and of its decoded .fap text (fba::WriteFapText of the decoded track with
+// the default decoder options); for the must-fail vectors, the exact error message.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "codec/decoder.h"
+#include "conformance/md5.h"
+#include "conformance/vector_defs.h"
+#include "fba/fap_file.h"
+#include "fba/file_io.h"
+
+namespace {
+
+std::string CsvQuote(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fba_conformance_gen OUT_DIR\n");
+    return 2;
+  }
+  const std::filesystem::path dir = argv[1];
+  std::filesystem::create_directories(dir / "vectors");
+  std::string manifest = "file,expect,stream_md5,decoded_fap_md5,frames,error,covers\n";
+  int failures = 0;
+  for (const fba::conformance::Vector& v : fba::conformance::BuildVectors()) {
+    if (v.bytes.empty()) {
+      std::fprintf(stderr, "%s: the encoder refused its input\n", v.name.c_str());
+      ++failures;
+      continue;
+    }
+    const std::string stream(v.bytes.begin(), v.bytes.end());
+    fba::codec::DecoderOptions opt;
+    opt.source_name = v.name;
+    const fba::codec::DecodeResult r = fba::codec::DecodeStream(stream, opt);
+    if (r.error.ok() == v.must_fail) {
+      std::fprintf(stderr, "%s: expected %s, got %s\n", v.name.c_str(), v.must_fail ? "an error" : "success",
+                   r.error.ok() ? "success" : r.error.message().c_str());
+      ++failures;
+    }
+    const std::string fap_md5 = r.error.ok() ? fba::conformance::Md5Hex(fba::WriteFapText(r.track)) : "";
+    manifest += v.name + "," + (v.must_fail ? "fail" : "ok") + "," + fba::conformance::Md5Hex(stream) + "," + fap_md5 +
+                "," + std::to_string(r.track.frames.size()) + "," + CsvQuote(r.error.ok() ? "" : r.error.message()) +
+                "," + CsvQuote(v.covers) + "\n";
+    const fba::Status st = fba::WriteFileAtomic((dir / "vectors" / v.name).string(), stream);
+    if (!st.ok()) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return 1;
+    }
+    std::printf("%-40s %6zu bytes  %s\n", v.name.c_str(), v.bytes.size(),
+                r.error.ok() ? "ok" : r.error.message().c_str());
+  }
+  const fba::Status st = fba::WriteFileAtomic((dir / "manifest.csv").string(), manifest);
+  if (!st.ok()) {
+    std::fprintf(stderr, "%s\n", st.message().c_str());
+    return 1;
+  }
+  return failures == 0 ? 0 : 1;
+}
