@@ -30,12 +30,12 @@ ColorF Mix(ColorF a, ColorF b, double k) {
 // Grid spacing: dense over the face, coarse behind the ears and toward the poles.
 double ColumnSpacing(double s) {
   const double a = std::fabs(s);
-  if (a < 0.68) return 0.034;
-  return std::min(0.15, 0.034 + (a - 0.68) * 0.2);
+  if (a < 0.66) return 0.034;
+  return std::min(0.16, 0.034 + (a - 0.66) * 0.25);
 }
 double RowSpacing(double t) {
-  if (t > -0.78 && t < 0.38) return 0.027;
-  if (t > -1.20 && t < 0.95) return 0.045;
+  if (t > -0.76 && t < 0.36) return 0.027;
+  if (t > -1.20 && t < 0.95) return 0.05;
   return t < 0 ? std::min(0.13, 0.045 + (-1.20 - t) * 0.25) : std::min(0.13, 0.045 + (t - 0.95) * 0.2);
 }
 
@@ -142,7 +142,9 @@ double HairCoverage(double s, double t) {
   double line;
   if (a < 1.25) line = 0.66 - 0.36 * SmoothStep(0.35, 1.25, a);
   else line = 0.30 - 0.95 * SmoothStep(1.25, 2.3, a);
-  return SmoothStep(line - 0.05, line + 0.07, t);
+  // Softer toward the temples, where the grid is coarser than the hairline's slope.
+  const double soft = 0.05 + 0.12 * SmoothStep(0.4, 1.2, a);
+  return SmoothStep(line - soft, line + soft + 0.02, t);
 }
 
 ColorF SkinColor(double s, double t) {

@@ -10,8 +10,7 @@ namespace {
 constexpr int kSubBits = 4;
 constexpr int kSub = 1 << kSubBits;
 
-// Round to the nearest sub-pixel (halves away from zero), inline rather than a libm call.
-int64_t Snap(float v) {
+int64_t SnapCoordinate(float v) {
   const float scaled = v * static_cast<float>(kSub);
   return static_cast<int64_t>(scaled >= 0 ? scaled + 0.5f : scaled - 0.5f);
 }
@@ -19,6 +18,11 @@ int64_t Snap(float v) {
 uint8_t ToByte(float v) { return static_cast<uint8_t>(std::min(255.0f, std::max(0.0f, v)) + 0.5f); }
 
 }  // namespace
+
+void Snap(ScreenVertex& v) {
+  v.sx = SnapCoordinate(v.x);
+  v.sy = SnapCoordinate(v.y);
+}
 
 void Rasterizer::Begin(Image& target, const Image& background) {
   target_ = &target;
@@ -29,9 +33,9 @@ void Rasterizer::Begin(Image& target, const Image& background) {
 
 void Rasterizer::Draw(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
   if (!a.visible || !b.visible || !c.visible) return;
-  const int64_t ax = Snap(a.x), ay = Snap(a.y);
-  int64_t bx = Snap(b.x), by = Snap(b.y);
-  int64_t cx = Snap(c.x), cy = Snap(c.y);
+  const int64_t ax = a.sx, ay = a.sy;
+  int64_t bx = b.sx, by = b.sy;
+  int64_t cx = c.sx, cy = c.sy;
   // With y pointing down, a triangle that is counter-clockwise for the viewer has negative
   // area; that is the front. Swap b and c so the edge functions are positive inside.
   const int64_t area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
@@ -88,8 +92,15 @@ void Rasterizer::Draw(const ScreenVertex& a, const ScreenVertex& b, const Screen
   int64_t w1_row = e1.A * px0 + e1.B * py0 + e1.C;
   int64_t w2_row = e2.A * px0 + e2.B * py0 + e2.C;
   const int64_t step0 = e0.A * kSub, step1 = e1.A * kSub, step2 = e2.A * kSub;
-  const float start_x = static_cast<float>(min_x) + 0.5f;
-  for (int64_t y = min_y; y <= max_y; ++y, w0_row += e0.B * kSub, w1_row += e1.B * kSub, w2_row += e2.B * kSub) {
+  // Attributes at the centre of the first pixel of each row, stepped down the rows.
+  const float start_x = static_cast<float>(min_x) + 0.5f, start_y = static_cast<float>(min_y) + 0.5f;
+  float z_row = pz.at0 + pz.dx * start_x + pz.dy * start_y;
+  float r_row = pr.at0 + pr.dx * start_x + pr.dy * start_y;
+  float g_row = pg.at0 + pg.dx * start_x + pg.dy * start_y;
+  float b_row = pb.at0 + pb.dx * start_x + pb.dy * start_y;
+  for (int64_t y = min_y; y <= max_y;
+       ++y, w0_row += e0.B * kSub, w1_row += e1.B * kSub, w2_row += e2.B * kSub, z_row += pz.dy, r_row += pr.dy,
+               g_row += pg.dy, b_row += pb.dy) {
     int64_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
     int64_t x = min_x;
     while (x <= max_x && (w0 | w1 | w2) < 0) {
@@ -99,12 +110,11 @@ void Rasterizer::Draw(const ScreenVertex& a, const ScreenVertex& b, const Screen
       w2 += step2;
     }
     if (x > max_x) continue;
-    const float fy = static_cast<float>(y) + 0.5f;
-    const float fx = start_x + static_cast<float>(x - min_x);
-    float z = pz.at0 + pz.dx * fx + pz.dy * fy;
-    float r = pr.at0 + pr.dx * fx + pr.dy * fy;
-    float g = pg.at0 + pg.dx * fx + pg.dy * fy;
-    float bl = pb.at0 + pb.dx * fx + pb.dy * fy;
+    const float skipped = static_cast<float>(x - min_x);
+    float z = z_row + pz.dx * skipped;
+    float r = r_row + pr.dx * skipped;
+    float g = g_row + pg.dx * skipped;
+    float bl = b_row + pb.dx * skipped;
     float* depth = depth_.data() + static_cast<size_t>(y) * static_cast<size_t>(width);
     uint8_t* rgb = target_->rgb.data() + static_cast<size_t>(y) * static_cast<size_t>(width) * 3;
     for (; x <= max_x && (w0 | w1 | w2) >= 0; ++x) {

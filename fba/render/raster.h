@@ -13,10 +13,14 @@ namespace fba::render {
 // an 8-bit-scale colour.
 struct ScreenVertex {
   float x = 0, y = 0;
+  int64_t sx = 0, sy = 0;  // x, y snapped to 1/16 pixel (set by Snap)
   float inv_depth = 0;
   float r = 0, g = 0, b = 0;
   bool visible = false;  // in front of the near plane and within the coordinate limits
 };
+
+// Fills sx, sy from x, y (round to the nearest sub-pixel, halves away from zero).
+void Snap(ScreenVertex& v);
 
 class Rasterizer {
  public:

@@ -144,6 +144,7 @@ void Renderer::Shade() {
     s.x = 0.5f * w + Dot(rel, right) * focal * s.inv_depth;
     s.y = 0.5f * h - Dot(rel, up) * focal * s.inv_depth;
     s.visible = std::fabs(s.x) < kLimit && std::fabs(s.y) < kLimit;
+    Snap(s);
     const float lit = kAmbient + kDiffuse * std::max(0.0f, Dot(Normalized(normals_[i]), light));
     const ColorF c = model_.colors[i];
     s.r = 255.0f * c.r * lit;

@@ -50,7 +50,8 @@ std::string EncodePng(const render::Image& image) {
   }
   uLongf packed_size = compressBound(static_cast<uLong>(raw.size()));
   std::string packed(packed_size, '\0');
-  compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 6);
+  // Level 3: most of level 9's size on these flat-shaded pictures at a fraction of the time.
+  compress2(reinterpret_cast<Bytef*>(packed.data()), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 3);
   packed.resize(packed_size);
 
   std::string out(kSignature.begin(), kSignature.end());

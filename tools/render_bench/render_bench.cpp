@@ -1,14 +1,19 @@
-// Usage: fba-render-bench [--size WxH] [--frames N] [--poses DIR]
+// Usage: fba-render-bench [--size WxH] [--frames N] [--poses DIR] [--encode-to DIR]
+//   default: frames per second of deformation + rasterization, single thread;
+//   --encode-to DIR: also the cost of each video encoder on 100 frames (files left in DIR);
+//   --poses DIR: one picture per archetypal expression and a contact sheet.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "fba/render/face_shapes.h"
 #include "fba/render/renderer.h"
 #include "fba/video/png.h"
+#include "fba/video/video_writer.h"
 
 using namespace fba;
 
@@ -33,11 +38,12 @@ FapFrame Expression(int e) {
 
 int main(int argc, char** argv) {
   int width = 512, height = 512, frames = 500;
-  std::string poses;
+  std::string poses, out_dir;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &width, &height);
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--poses") && i + 1 < argc) poses = argv[++i];
+    else if (!std::strcmp(argv[i], "--encode-to") && i + 1 < argc) out_dir = argv[++i];
   }
   render::RenderOptions options;
   options.width = width;
@@ -71,5 +77,43 @@ int main(int argc, char** argv) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("render %dx%d: %d frames, wall %.3f s (%.1f frames/s), cpu %.3f s (%.1f frames/s)\n", width, height,
               frames, s, frames / s, cpu, frames / cpu);
+
+  // The encoders beside it: the same kind of frames, rendered beforehand, encoded alone.
+  if (!out_dir.empty()) {
+    std::vector<render::Image> clip;
+    for (int i = 0; i < 100; ++i) {
+      FapFrame f = Expression(1 + (i / 20) % 6);
+      f.expression.intensity1 = 10 + (i % 20) * 2;
+      f.set(49, 400 * (i % 25) - 5000);
+      clip.push_back(renderer->Render(f));
+    }
+    struct Target {
+      const char* label;
+      std::string path;
+      video::VideoOptions options;
+    };
+    video::VideoOptions part2;
+    part2.force_mpeg4 = true;
+    const Target targets[] = {{"mp4 (libx264 if present)", out_dir + "/bench.mp4", {}},
+                              {"mp4 (MPEG-4 Part 2)", out_dir + "/bench_part2.mp4", part2},
+                              {"y4m", out_dir + "/bench.y4m", {}},
+                              {"png folder", out_dir + "/bench_png/", {}}};
+    for (const Target& t : targets) {
+      const auto w0 = std::chrono::steady_clock::now();
+      const double e0 = CpuSeconds();
+      auto writer = video::VideoWriter::Open(t.path, width, height, 25, t.options);
+      if (!writer.ok()) {
+        std::fprintf(stderr, "%s\n", writer.status().message().c_str());
+        return 1;
+      }
+      for (const render::Image& img : clip)
+        if (!(*writer)->Write(img).ok()) return 1;
+      if (!(*writer)->Close().ok()) return 1;
+      const double ecpu = CpuSeconds() - e0;
+      const double ewall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      std::printf("encode %-26s %s: 100 frames, wall %.3f s (%.1f frames/s), cpu %.3f s (%.1f frames/s)\n", t.label,
+                  (*writer)->encoder_name().c_str(), ewall, 100 / ewall, ecpu, 100 / ecpu);
+    }
+  }
   return 0;
 }
