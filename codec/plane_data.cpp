@@ -41,9 +41,10 @@ Status AcReadVisitor::SymbolError(int what) const {
 Status AcReadVisitor::EndSegment() {
   uint64_t violation = 0;
   const bool ok = coder_.FinishDecoding(in_, &violation);
-  // Read-ahead past the end of the data is harmless when the segment's own bits are all there
-  // (the decoded symbols never depend on it): the next field then reports what is missing.
-  if (in_.overrun() && in_.position() <= in_.end_position()) in_.ClearOverrun();
+  // Any read past the end means truncation: a complete stream always has at least 33 bits
+  // (stuffing and end code) after its last segment, more than the 14-bit read-ahead. (With
+  // the segment's own bits missing, the decoded path itself may be wrong, so even an end that
+  // seems to lie inside the data proves nothing.)
   if (in_.overrun())
     return ErrorAt(StatusCode::kTruncated, ctx_, in_.end_position(),
                    "stream ends inside the arithmetic-coded segment that starts at bit " + std::to_string(segment_start_));
