@@ -156,6 +156,53 @@ std::optional<int> FapNumberOfUnit(std::string_view name) {
   return n;
 }
 
+// Candide's face list mixes windings. Make each connected piece consistent (neighbours traverse
+// their shared edge in opposite directions), then turn each piece to face +z, where the mask
+// looks.
+void OrientTriangles(FaceModel& model) {
+  auto& tris = model.triangles;
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> by_edge;
+  for (size_t i = 0; i < tris.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t a = tris[i][k], b = tris[i][(k + 1) % 3];
+      by_edge[{std::min(a, b), std::max(a, b)}].push_back(i);
+    }
+  auto has_directed = [&](size_t t, uint32_t a, uint32_t b) {
+    for (int k = 0; k < 3; ++k)
+      if (tris[t][k] == a && tris[t][(k + 1) % 3] == b) return true;
+    return false;
+  };
+  std::vector<int> piece(tris.size(), -1);
+  int pieces = 0;
+  for (size_t seed = 0; seed < tris.size(); ++seed) {
+    if (piece[seed] >= 0) continue;
+    std::vector<size_t> stack{seed}, members;
+    piece[seed] = pieces;
+    while (!stack.empty()) {
+      const size_t t = stack.back();
+      stack.pop_back();
+      members.push_back(t);
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+        for (size_t n : by_edge[{std::min(a, b), std::max(a, b)}]) {
+          if (piece[n] >= 0) continue;
+          if (has_directed(n, a, b)) std::swap(tris[n][1], tris[n][2]);  // same direction: flip it
+          piece[n] = pieces;
+          stack.push_back(n);
+        }
+      }
+    }
+    double facing = 0;
+    for (size_t t : members) {
+      const auto& p = model.positions;
+      facing += Cross(p[tris[t][1]] - p[tris[t][0]], p[tris[t][2]] - p[tris[t][0]]).z;
+    }
+    if (facing < 0)
+      for (size_t t : members) std::swap(tris[t][1], tris[t][2]);
+    ++pieces;
+  }
+}
+
 }  // namespace
 
 Result<FaceModel> ParseCandide3(std::string_view text, const std::string& source_name) {
@@ -199,12 +246,7 @@ Result<FaceModel> ParseCandide3(std::string_view text, const std::string& source
     }
   }
 
-  // Face orientation: the mask looks along +z, so most of its area must face +z.
-  double facing = 0;
-  for (const auto& t : model.triangles)
-    facing += Cross(model.positions[t[1]] - model.positions[t[0]], model.positions[t[2]] - model.positions[t[0]]).z;
-  if (facing < 0)
-    for (auto& t : model.triangles) std::swap(t[1], t[2]);
+  OrientTriangles(model);
 
   // Feature points: the vertex a FAP unit moves the most (first listed on ties); for the
   // eyeball FAPs, the centre of the pupil's vertices.

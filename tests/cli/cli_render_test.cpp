@@ -15,13 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // A .fap file with `frames` frames at `fps`; FAP 3 (open_jaw) ramps by `step` per frame and
-// FAP 31 is `brow`.
+// FAPs 31/32 (inner brows, both, so a decoder's left/right copy changes nothing) are `brow`.
 std::string WriteFap(const TempDir& dir, const std::string& name, double fps, int frames, int step, int brow = 0) {
   std::ostringstream text;
   text << "2.1 " << name << " " << fps << " " << frames << "\n";
   std::string mask;
-  for (int n = 1; n <= 68; ++n) mask += (n == 3 || n == 31 ? "1" : "0") + std::string(n < 68 ? " " : "");
-  for (int i = 0; i < frames; ++i) text << mask << "\n" << i << " " << step * i << " " << brow << "\n";
+  for (int n = 1; n <= 68; ++n) mask += (n == 3 || n == 31 || n == 32 ? "1" : "0") + std::string(n < 68 ? " " : "");
+  for (int i = 0; i < frames; ++i) text << mask << "\n" << i << " " << step * i << " " << brow << " " << brow << "\n";
   const std::string path = dir.file(name + ".fap");
   std::ofstream(path) << text.str();
   return path;
@@ -118,6 +118,22 @@ TEST(CliRender, BadInputGivesOneLineAndNoOutput) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(tmp.path())) files += entry.is_regular_file();
   EXPECT_EQ(files, 2);  // broken.fap and ok.fap: no output and no temporary file left behind
+}
+
+TEST(CliRender, DecodesAnFbaStreamOnTheFly) {
+  TempDir tmp;
+  const std::string fap = WriteFap(tmp, "coded", 25, 5, 90, 60);
+  const std::string fba = tmp.file("coded.fba");
+  const auto enc = RunCli("encode '" + fap + "' -o '" + fba + "' --quant 0");
+  ASSERT_EQ(enc.exit_code, 0) << enc.err;
+  const auto r = RunCli("render '" + fba + "' -o '" + tmp.file("coded.y4m") + "' --size 24x24");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("5 frames"), std::string::npos) << r.out;
+  // Lossless coding: the decoded track renders exactly like the source.
+  const auto c = RunCli("compare '" + fap + "' '" + fba + "' --render --size 32x32");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.out.find("fap error: max 0,"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("mean inf dB"), std::string::npos) << c.out;
 }
 
 TEST(CliCompare, IdenticalTracksRenderIdentically) {

@@ -2,6 +2,8 @@
 // corpus these tests skip; the reader's error handling is tested on inline text.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "fba/render/face_model.h"
 #include "fba/render/metrics.h"
 #include "fba/render/renderer.h"
@@ -25,6 +27,22 @@ TEST(Candide3, LoadsWithFeaturePointsAndUnits) {
   int faps = 0;
   for (const auto& list : m.influences) faps += !list.empty();
   EXPECT_EQ(faps, 54);  // FAPs 3-42 and 51-64
+}
+
+TEST(Candide3, TrianglesAreConsistentlyWoundAndFaceTheViewer) {
+  // The file mixes windings; the reader fixes them so back-face culling leaves no holes.
+  FBA_REQUIRE_SHARED();
+  const FaceModel m = LoadCandide3(CandidePath()).value();
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  double facing = 0;
+  for (const auto& t : m.triangles) {
+    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+    facing += Cross(m.positions[t[1]] - m.positions[t[0]], m.positions[t[2]] - m.positions[t[0]]).z;
+  }
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second << " runs the same way twice";
+  }
+  EXPECT_GT(facing, 0);
 }
 
 TEST(Candide3, DeformsByTheFileUnits) {
