@@ -2,10 +2,11 @@
 // speed in frames per second (single thread).
 //
 //   fba_codec_bench [--quant 0,1,4,8,31] [--intra-period 1000] [--naive] [--speed]
-//                   [--csv bitrate.csv] FILE.fap...
+//                   [--csv bitrate.csv] [--root DIR] FILE.fap...
 //
 // --naive sends range code 31 everywhere (E's API default). --csv writes
-// "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds).
+// "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds), files
+// named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   std::vector<int> quants = {0, 1, 4, 8, 31};
   int intra_period = 1000;
   bool naive = false, speed = false;
-  std::string csv_path;
+  std::string csv_path, root;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     else if (a == "--naive") naive = true;
     else if (a == "--speed") speed = true;
     else if (a == "--csv") csv_path = next();
+    else if (a == "--root") root = next();
     else files.push_back(a);
   }
   if (files.empty()) {
@@ -90,7 +92,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     const fba::FapTrack& track = read->track;
-    const std::string name = std::filesystem::path(path).filename().string();
+    const std::string name = root.empty() ? std::filesystem::path(path).filename().string()
+                                          : std::filesystem::relative(path, root).generic_string();
     std::printf("%-28s %6zu", name.c_str(), track.frames.size());
     for (size_t qi = 0; qi < quants.size(); ++qi) {
       fba::codec::EncoderOptions opt;

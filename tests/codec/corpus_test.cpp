@@ -1,0 +1,129 @@
+// The codec on the real-data corpus (skipped without ../shared/corpus): lossless round trips,
+// the quantiser error bound, and conformance/bitrate.csv, whose entries may only improve.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+#include "fba/fap_file.h"
+#include "test_support.h"
+
+namespace fba::codec {
+namespace {
+
+std::vector<std::filesystem::path> CorpusFaps() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(fba::testing::CorpusDir() / "fap"))
+    if (e.path().extension() == ".fap") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string CorpusName(const std::filesystem::path& p) {
+  return std::filesystem::relative(p, fba::testing::CorpusDir() / "fap").generic_string();
+}
+
+// |value| <= 1860 at every intra frame and per-frame changes <= 1860 suffice for lossless.
+TEST(Corpus, LosslessOrAClearRangeError) {
+  FBA_REQUIRE_SHARED();
+  int lossless = 0;
+  for (const auto& path : CorpusFaps()) {
+    SCOPED_TRACE(path.string());
+    auto read = ReadFapFile(path.string());
+    ASSERT_TRUE(read.ok()) << read.status().message();
+    if (read->track.frames.empty()) continue;
+    EncoderOptions opt;
+    opt.fap_quant = 0;
+    opt.source_name = CorpusName(path);
+    auto enc = EncodeTrack(read->track, opt);
+    if (!enc.ok()) {
+      EXPECT_EQ(enc.status().code(), StatusCode::kOutOfRange);
+      EXPECT_NE(enc.status().message().find(": frame "), std::string::npos) << enc.status().message();
+      EXPECT_NE(enc.status().message().find(" value "), std::string::npos) << enc.status().message();
+      continue;
+    }
+    const DecodeResult dec = DecodeStream(enc->bytes, {.lr_copy = false});
+    ASSERT_TRUE(dec.error.ok()) << dec.error.message();
+    ASSERT_EQ(dec.track.frames.size(), read->track.frames.size());
+    for (size_t i = 0; i < dec.track.frames.size(); ++i) {
+      FapFrame want = read->track.frames[i];
+      want.frame_number = static_cast<int64_t>(i);
+      ASSERT_EQ(dec.track.frames[i], want) << "frame " << i;
+    }
+    ++lossless;
+  }
+  EXPECT_GE(lossless, 10);
+}
+
+TEST(Corpus, QuantisationErrorIsBounded) {
+  FBA_REQUIRE_SHARED();
+  for (const auto& path : CorpusFaps()) {
+    auto read = ReadFapFile(path.string());
+    ASSERT_TRUE(read.ok());
+    if (read->track.frames.empty()) continue;
+    for (int q : {1, 4, 8, 31}) {
+      SCOPED_TRACE(path.string() + " q " + std::to_string(q));
+      EncoderOptions opt;
+      opt.fap_quant = q;
+      auto enc = EncodeTrack(read->track, opt);
+      ASSERT_TRUE(enc.ok()) << enc.status().message();
+      const DecodeResult dec = DecodeStream(enc->bytes);
+      ASSERT_TRUE(dec.error.ok()) << dec.error.message();
+      ASSERT_EQ(dec.frames.size(), read->track.frames.size());
+      for (size_t i = 0; i < dec.frames.size(); ++i) {
+        const FapFrame& x = read->track.frames[i];
+        for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+          if (!x.has(fap)) continue;
+          const int64_t err = std::llabs(int64_t{dec.frames[i].frame.value(fap)} - x.value(fap));
+          ASSERT_LE(err, int64_t{Fap(fap).qp} * q / 2) << "frame " << i << " FAP " << fap;
+        }
+        if (x.has(1)) {
+          ASSERT_EQ(dec.frames[i].frame.viseme.select1, x.viseme.select1);
+        }
+      }
+    }
+  }
+}
+
+// conformance/bitrate.csv: "file,quant,frames,bits,bits_per_frame" at intra period 1000 with
+// the default encoder options. Recomputed here; an entry may improve, never get worse.
+TEST(Corpus, BitrateNeverGetsWorse) {
+  FBA_REQUIRE_SHARED();
+  std::ifstream in(fba::testing::SourceDir() / "conformance" / "bitrate.csv");
+  ASSERT_TRUE(in) << "conformance/bitrate.csv missing";
+  std::string line;
+  std::getline(in, line);
+  std::map<std::pair<std::string, int>, std::string> committed;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string file, quant, frames, bits;
+    std::getline(row, file, ',');
+    std::getline(row, quant, ',');
+    std::getline(row, frames, ',');
+    std::getline(row, bits, ',');
+    committed[{file, std::stoi(quant)}] = bits;
+  }
+  ASSERT_FALSE(committed.empty());
+  int checked = 0;
+  for (const auto& [key, bits] : committed) {
+    SCOPED_TRACE(key.first + " q " + std::to_string(key.second));
+    auto read = ReadFapFile((fba::testing::CorpusDir() / "fap" / key.first).string());
+    ASSERT_TRUE(read.ok()) << read.status().message();
+    EncoderOptions opt;
+    opt.fap_quant = key.second;
+    opt.intra_period = 1000;
+    auto enc = EncodeTrack(read->track, opt);
+    if (bits == "error") continue;  // was out of range: may now work, cannot get worse
+    ASSERT_TRUE(enc.ok()) << enc.status().message();
+    EXPECT_LE(enc->bytes.size() * 8, std::stoull(bits)) << "bitrate got worse";
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+}  // namespace
+}  // namespace fba::codec
