@@ -1,0 +1,77 @@
+// Fuzz target: a random track and random encoder options from the input bytes, encoded and
+// decoded. The encoder either refuses with a message or produces a stream that decodes to the
+// same masks, every low-level value within the quantiser bound floor(QP * Q / 2), and the
+// same bytes when encoded a second time.
+#include <cstdint>
+#include <cstdlib>
+
+#include "codec/decoder.h"
+#include "codec/encoder.h"
+
+namespace {
+
+class ByteSource {
+ public:
+  ByteSource(const uint8_t* data, size_t size) : data_(data), size_(size) {}
+  uint32_t Next(uint32_t bound) {  // 0..bound-1; zeros once the input is used up
+    uint32_t v = 0;
+    for (int i = 0; i < 2; ++i) v = (v << 8) | (pos_ < size_ ? data_[pos_++] : 0);
+    return bound ? v % bound : 0;
+  }
+  bool empty() const { return pos_ >= size_; }
+
+ private:
+  const uint8_t* data_;
+  size_t size_, pos_ = 0;
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  ByteSource in(data, size);
+  fba::codec::EncoderOptions options;
+  options.fap_quant = static_cast<int>(in.Next(32));
+  options.intra_period = 1 + static_cast<int>(in.Next(40));
+  options.plane_start_codes = in.Next(2) != 0;
+  options.ranges = in.Next(4) == 0 ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
+
+  fba::FapTrack track;
+  track.fps = 25;
+  const int frames = 1 + static_cast<int>(in.Next(24));
+  fba::FapMask mask;
+  for (int f = 0; f < frames; ++f) {
+    if (f == 0 || in.Next(16) == 0)  // occasional mask changes
+      for (int n = fba::kFirstLowLevelFap; n <= fba::kNumFaps; ++n) mask.set(n - 1, in.Next(3) == 0);
+    fba::FapFrame frame;
+    frame.frame_number = f;
+    frame.mask = mask;
+    const int spread = 1 << in.Next(12);  // small to large movements
+    for (int n = fba::kFirstLowLevelFap; n <= fba::kNumFaps; ++n)
+      if (mask.test(n - 1))
+        frame.values[n - 1] = static_cast<int32_t>(in.Next(2 * spread + 1)) - spread;
+    track.frames.push_back(frame);
+  }
+
+  auto first = fba::codec::EncodeTrack(track, options);
+  if (!first.ok()) {
+    if (first.status().message().empty()) std::abort();
+    return 0;
+  }
+  auto second = fba::codec::EncodeTrack(track, options);
+  if (!second.ok() || second->bytes != first->bytes) std::abort();
+
+  const fba::codec::DecodeResult decoded = fba::codec::DecodeStream(first->bytes);
+  if (!decoded.error.ok() || decoded.frames.size() != track.frames.size()) std::abort();
+  for (size_t f = 0; f < track.frames.size(); ++f) {
+    const fba::FapFrame& want = track.frames[f];
+    const fba::FapFrame& got = decoded.frames[f].frame;
+    if (got.mask != want.mask) std::abort();
+    for (int n = fba::kFirstLowLevelFap; n <= fba::kNumFaps; ++n) {
+      if (!want.has(n)) continue;
+      const int64_t bound = static_cast<int64_t>(fba::Fap(n).qp) * options.fap_quant / 2;
+      const int64_t err = static_cast<int64_t>(got.value(n)) - want.value(n);
+      if (err > bound || -err > bound) std::abort();
+    }
+  }
+  return 0;
+}
