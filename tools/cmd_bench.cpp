@@ -1,7 +1,115 @@
+// fba bench: the rate-distortion benchmark (tools/BENCH.md). Thin glue: the measurement is in
+// bench_core, the inputs in bench_inputs, the table / CSV / SVG in bench_report.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fba/file_io.h"
+#include "fba/render/renderer.h"
+#include "tools/bench_core.h"
+#include "tools/bench_inputs.h"
+#include "tools/bench_report.h"
 #include "tools/commands.h"
 
 namespace fba::cli {
+namespace {
 
-void AddBenchCommand(CLI::App&) {}
+struct BenchArgs {
+  std::vector<std::string> inputs;
+  std::vector<int> quants = bench::kDefaultQuants;
+  std::vector<int> intra_periods = bench::kDefaultIntraPeriods;
+  std::string size = "256x256";
+  bool no_render = false, no_timing = false;
+  std::string csv, sizes_csv, plot;
+};
+
+void ParseSize(const std::string& text, bench::BenchOptions& options) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1 ||
+      w > render::kMaxImageSide || h > render::kMaxImageSide)
+    throw CliError("--size '" + text + "': expected WxH with each side 1.." + std::to_string(render::kMaxImageSide));
+  options.width = w;
+  options.height = h;
+}
+
+void CheckSweep(const BenchArgs& args) {
+  for (int q : args.quants)
+    if (q < 0 || q > 31) throw CliError("--quant " + std::to_string(q) + ": expected 0..31");
+  for (int p : args.intra_periods)
+    if (p < 1) throw CliError("--intra " + std::to_string(p) + ": expected a period of at least 1 frame");
+}
+
+void Write(const std::string& path, const std::string& text, const char* what) {
+  ThrowIfError(WriteFileAtomic(path, text));
+  if (path != "-") std::fprintf(stderr, "fba bench: wrote %s %s\n", what, path.c_str());
+}
+
+void RunBench(const BenchArgs& args) {
+  CheckSweep(args);
+  bench::BenchOptions options;
+  options.render = !args.no_render;
+  options.timing = !args.no_timing;
+  ParseSize(args.size, options);
+  const bool tty = isatty(2);
+  if (tty)
+    options.progress = [](size_t done, size_t total) {
+      std::fprintf(stderr, "\rfba bench: %zu/%zu inputs", done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+
+  const bench::LoadedInputs loaded =
+      ValueOrThrow(args.inputs.empty() ? bench::DefaultInputs() : bench::LoadInputs(args.inputs));
+  for (const std::string& w : loaded.warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
+  const std::vector<bench::BenchSetting> settings = bench::DefaultSettings(args.quants, args.intra_periods);
+
+  const auto start = std::chrono::steady_clock::now();
+  const bench::BenchResult result = ValueOrThrow(bench::RunBench(loaded.inputs, settings, options));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Standard output carries the table unless a file is written there.
+  const bool table = args.csv != "-" && args.sizes_csv != "-" && args.plot != "-";
+  if (table) {
+    std::fputs(bench::FormatTable(result, settings).c_str(), stdout);
+    std::printf(
+        "\nbits/fr: bits per frame; x zlib9: zlib-9 .fap text bytes / these bytes; fap max/rms: FAP units;\n"
+        "fap dB: 20 log10(%g / rms); psnr/ssim: luma of %dx%d renders against the render of the input%s;\n"
+        "f/s: frames per CPU-second, one thread, whole-track encode / decode. raw16: 68 mask bits + 16 bits\n"
+        "per masked FAP per frame (32 for FAP 2); naive: range code 31 everywhere, intra every %d frames.\n",
+        bench::kFapPsnrPeak, options.width, options.height, options.render ? "" : " (not rendered: --no-render)",
+        bench::kNaiveIntraPeriod);
+    std::printf("%zu inputs x %zu settings in %.1f s\n", loaded.inputs.size(), settings.size(), seconds);
+  }
+  if (!args.csv.empty()) Write(args.csv, bench::FullCsv(result, settings), "CSV");
+  if (!args.sizes_csv.empty()) Write(args.sizes_csv, bench::SizesCsv(result, settings), "size CSV");
+  if (!args.plot.empty()) Write(args.plot, bench::RatePlotSvg(result, settings), "plot");
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Rate-distortion benchmark: size, FAP error, rendered PSNR/SSIM and speed over quantisers");
+  cmd->add_option("-i,--input", args->inputs,
+                  ".fap files or folders of them (default: the embedded demo and a synthesized set)");
+  cmd->add_option("-q,--quant", args->quants, "fap_quant values, comma separated (default 0,1,2,4,8,16,31)")
+      ->delimiter(',');
+  cmd->add_option("--intra", args->intra_periods, "intra periods in frames, comma separated (default 25,1000)")
+      ->delimiter(',');
+  cmd->add_option("--size", args->size, "render size WxH (default 256x256)");
+  cmd->add_flag("--no-render", args->no_render, "skip the rendered PSNR/SSIM");
+  cmd->add_flag("--no-timing", args->no_timing, "skip the encode/decode speed measurements");
+  cmd->add_option("--csv", args->csv, "write every column as CSV (- for standard output)");
+  cmd->add_option("--sizes-csv", args->sizes_csv,
+                  "write only the deterministic size columns (the committed tools/data/bench_default.csv)");
+  cmd->add_option("--plot", args->plot, "write the rate-distortion curves as SVG");
+  cmd->callback([args] { RunBench(*args); });
+}
 
 }  // namespace fba::cli

@@ -9,8 +9,8 @@
 namespace fba::cli {
 namespace {
 
-constexpr double kPanelW = 560, kPanelH = 420;
-constexpr double kLeft = 70, kRight = 180, kTop = 40, kBottom = 55;  // margins inside a panel
+constexpr double kPanelW = 660, kPanelH = 440;
+constexpr double kLeft = 70, kRight = 230, kTop = 40, kBottom = 55;  // margins inside a panel
 constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
                                     "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#393b79", "#637939"};
 
@@ -51,56 +51,110 @@ std::string TickLabel(double v, double step) {
   return buf;
 }
 
+// Log-axis ticks: every decade, plus 2x and 5x when the span is at most three decades.
+std::vector<double> LogTicks(double lmin, double lmax) {
+  std::vector<double> ticks;
+  const bool fine = lmax - lmin <= 3;
+  for (double d = lmin; d <= lmax + 1e-9; d += 1) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m != 1.0 && !fine) continue;
+      const double l = d + std::log10(m);
+      if (l <= lmax + 1e-9) ticks.push_back(l);
+    }
+  }
+  return ticks;
+}
+
+std::string LogTickLabel(double l) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::pow(10.0, l));
+  return buf;
+}
+
 void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
+  const bool draw_inf = !panel.infinity_label.empty();
+  auto xv = [&](double x) { return panel.log_x ? (x > 0 ? std::log10(x) : NAN) : x; };
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  bool any_inf = false;
   for (const PlotSeries& s : panel.series)
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      xmin = std::min(xmin, s.x[i]);
-      xmax = std::max(xmax, s.x[i]);
+      const double x = xv(s.x[i]);
+      const bool inf_y = draw_inf && std::isinf(s.y[i]) && s.y[i] > 0;
+      if (!std::isfinite(x) || (!std::isfinite(s.y[i]) && !inf_y)) continue;
+      xmin = std::min(xmin, x);
+      xmax = std::max(xmax, x);
+      if (inf_y) {
+        any_inf = true;
+        continue;
+      }
       ymin = std::min(ymin, s.y[i]);
       ymax = std::max(ymax, s.y[i]);
     }
-  if (!std::isfinite(xmin)) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  if (!std::isfinite(xmin)) xmin = 0, xmax = 1;
+  if (!std::isfinite(ymin)) ymin = 0, ymax = 1;
   if (xmax - xmin < 1e-9) xmax = xmin + 1;
   if (ymax - ymin < 1e-9) ymax = ymin + 1;
   const double xstep = TickStep(xmax - xmin, 6), ystep = TickStep(ymax - ymin, 6);
-  xmin = std::floor(xmin / xstep) * xstep;
-  xmax = std::ceil(xmax / xstep) * xstep;
+  std::vector<double> xticks;
+  if (panel.log_x) {
+    xmin = std::floor(xmin);
+    xmax = std::ceil(xmax);
+    if (xmax - xmin < 1) xmax = xmin + 1;
+    xticks = LogTicks(xmin, xmax);
+  } else {
+    xmin = std::floor(xmin / xstep) * xstep;
+    xmax = std::ceil(xmax / xstep) * xstep;
+    for (double t = xmin; t <= xmax + xstep * 1e-6; t += xstep) xticks.push_back(t);
+  }
   ymin = std::floor(ymin / ystep) * ystep;
   ymax = std::ceil(ymax / ystep) * ystep;
+  const double tick_top = ymax;
+  const double y_inf = ymax + ystep;  // where +infinity is drawn
+  if (any_inf) ymax = y_inf + 0.3 * ystep;
 
   const double pw = kPanelW - kLeft - kRight, ph = kPanelH - kTop - kBottom;
-  auto px = [&](double x) { return ox + kLeft + (x - xmin) / (xmax - xmin) * pw; };
-  auto py = [&](double y) { return kTop + ph - (y - ymin) / (ymax - ymin) * ph; };
+  auto px = [&](double x) { return ox + kLeft + (xv(x) - xmin) / (xmax - xmin) * pw; };
+  auto pxl = [&](double l) { return ox + kLeft + (l - xmin) / (xmax - xmin) * pw; };
+  auto py = [&](double y) { return kTop + ph - ((std::isinf(y) ? y_inf : y) - ymin) / (ymax - ymin) * ph; };
 
   svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='22' text-anchor='middle' font-size='15' "
       << "font-weight='bold'>" << Escape(panel.title) << "</text>\n";
   svg << "<rect x='" << Num(ox + kLeft) << "' y='" << Num(kTop) << "' width='" << Num(pw) << "' height='"
       << Num(ph) << "' fill='none' stroke='#333'/>\n";
-  for (double t = xmin; t <= xmax + xstep * 1e-6; t += xstep) {
-    svg << "<line x1='" << Num(px(t)) << "' y1='" << Num(kTop) << "' x2='" << Num(px(t)) << "' y2='"
+  for (double t : xticks) {
+    svg << "<line x1='" << Num(pxl(t)) << "' y1='" << Num(kTop) << "' x2='" << Num(pxl(t)) << "' y2='"
         << Num(kTop + ph) << "' stroke='#ddd'/>\n";
-    svg << "<text x='" << Num(px(t)) << "' y='" << Num(kTop + ph + 16) << "' text-anchor='middle' "
-        << "font-size='11'>" << TickLabel(t, xstep) << "</text>\n";
+    svg << "<text x='" << Num(pxl(t)) << "' y='" << Num(kTop + ph + 16) << "' text-anchor='middle' "
+        << "font-size='11'>" << (panel.log_x ? LogTickLabel(t) : TickLabel(t, xstep)) << "</text>\n";
   }
-  for (double t = ymin; t <= ymax + ystep * 1e-6; t += ystep) {
+  for (double t = ymin; t <= tick_top + ystep * 1e-6; t += ystep) {
     svg << "<line x1='" << Num(ox + kLeft) << "' y1='" << Num(py(t)) << "' x2='" << Num(ox + kLeft + pw)
         << "' y2='" << Num(py(t)) << "' stroke='#ddd'/>\n";
     svg << "<text x='" << Num(ox + kLeft - 6) << "' y='" << Num(py(t) + 4) << "' text-anchor='end' "
         << "font-size='11'>" << TickLabel(t, ystep) << "</text>\n";
+  }
+  if (any_inf) {
+    svg << "<line x1='" << Num(ox + kLeft) << "' y1='" << Num(py(y_inf)) << "' x2='" << Num(ox + kLeft + pw)
+        << "' y2='" << Num(py(y_inf)) << "' stroke='#999' stroke-dasharray='2,3'/>\n";
+    svg << "<text x='" << Num(ox + kLeft - 6) << "' y='" << Num(py(y_inf) + 4)
+        << "' text-anchor='end' font-size='11'>inf</text>\n";
+    svg << "<text x='" << Num(ox + kLeft + 4) << "' y='" << Num(py(y_inf) - 4) << "' font-size='10' fill='#666'>"
+        << Escape(panel.infinity_label) << "</text>\n";
   }
   svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='" << Num(kPanelH - 12)
       << "' text-anchor='middle' font-size='13'>" << Escape(panel.x_label) << "</text>\n";
   svg << "<text transform='translate(" << Num(ox + 18) << "," << Num(kTop + ph / 2)
       << ") rotate(-90)' text-anchor='middle' font-size='13'>" << Escape(panel.y_label) << "</text>\n";
 
+  int legend_row = 0;
   for (size_t si = 0; si < panel.series.size(); ++si) {
     const PlotSeries& s = panel.series[si];
-    const char* colour = kPalette[si % std::size(kPalette)];
+    const size_t ci = s.color >= 0 ? static_cast<size_t>(s.color) : si;
+    const std::string colour = s.css_color.empty() ? kPalette[ci % std::size(kPalette)] : s.css_color;
     std::string points;
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      const bool inf_y = any_inf && std::isinf(s.y[i]) && s.y[i] > 0;
+      if (!std::isfinite(xv(s.x[i])) || (!std::isfinite(s.y[i]) && !inf_y)) continue;
       points += Num(px(s.x[i])) + "," + Num(py(s.y[i])) + " ";
       if (s.markers_only)
         svg << "<rect x='" << Num(px(s.x[i]) - 4) << "' y='" << Num(py(s.y[i]) - 4)
@@ -112,7 +166,8 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
     if (!s.markers_only && !points.empty())
       svg << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
           << (s.dashed ? " stroke-dasharray='5,3'" : "") << " points='" << points << "'/>\n";
-    const double ly = kTop + 8 + 16 * static_cast<double>(si);
+    if (!s.in_legend) continue;
+    const double ly = kTop + 8 + 16 * static_cast<double>(legend_row++);
     const double lx = ox + kLeft + pw + 12;
     if (s.markers_only)
       svg << "<rect x='" << Num(lx + 6) << "' y='" << Num(ly - 4) << "' width='8' height='8' fill='" << colour

@@ -1,5 +1,5 @@
 // The fba binary end to end: --help, --version, `fba info` on the corpus and on broken
-// input, and `fba demo` on its embedded track.
+// input.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -161,40 +161,8 @@ TEST(CliInfo, FbaStreamsGoToTheStreamInspector) {
   EXPECT_EQ(r.err.find("expected a header"), std::string::npos) << "read as .fap: " << r.err;
 }
 
-TEST(CliDemo, PrintsTheSummaryOfTheEmbeddedTrack) {
-  const auto r = RunCli("demo");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(r.err.empty()) << r.err;
-  EXPECT_NE(r.out.find("frames      50 (numbered 0..49)\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("fps         25\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("duration    2.000 s\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("close_t_l_eyelid"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("raise_l_cornerlip"), std::string::npos) << r.out;
-}
-
-TEST(CliDemo, EmbeddedTrackIsTheShippedDataFile) {
-  // The binary carries tools/data/demo.fap; its summary must match the file in the tree.
-  auto shipped = ReadFapFile((testing::SourceDir() / "tools/data/demo.fap").string());
-  ASSERT_TRUE(shipped.ok()) << shipped.status().message();
-  EXPECT_TRUE(shipped->warnings.empty());
-  const auto r = RunCli("demo");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("name        " + shipped->track.name + "\n"), std::string::npos) << r.out;
-  FapMask any;
-  for (const FapFrame& f : shipped->track.frames) any |= f.mask;
-  EXPECT_NE(r.out.find("active FAPs " + std::to_string(any.count()) + "\n"), std::string::npos) << r.out;
-}
-
-TEST(CliDemo, RunsFromAnyFolder) {
-  testing::TempDir tmp;
-  const std::string out = tmp.file("out");
-  const std::string cmd = "cd " + Quoted(tmp.path().string()) + " && " + Quoted(testing::CliPath()) + " demo >" +
-                          Quoted(out) + " 2>&1 </dev/null";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  std::ifstream in(out);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("frames      50"), std::string::npos) << text;
-}
+// `fba demo` (now the synthesize -> encode -> decode -> render chain) is tested in
+// cli_demo_test.cpp; that the embedded demo.fap is the shipped file, in tests/bench.
 
 }  // namespace
 }  // namespace fba

@@ -1,0 +1,29 @@
+// The inputs of `fba bench`: by default the track the repo ships (the embedded demo) plus a
+// synthesized set (each archetype alone, then the built-in mixed timeline, fixed seed), or the
+// .fap files and folders given on the command line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fba/status.h"
+#include "tools/bench_core.h"
+
+namespace fba::bench {
+
+inline constexpr double kArchetypeSeconds = 4.0;
+inline constexpr uint64_t kDefaultSeed = 1;
+
+struct LoadedInputs {
+  std::vector<BenchInput> inputs;
+  std::vector<std::string> warnings;  // the .fap reader's, one line each
+};
+
+// demo.fap (embedded), synth:joy ... synth:surprise (4 s each), synth:mixed (8 s); all 25 fps.
+Result<LoadedInputs> DefaultInputs();
+
+// Files are read as .fap; a folder contributes every .fap below it (sorted, named by the path
+// relative to the folder).
+Result<LoadedInputs> LoadInputs(const std::vector<std::string>& paths);
+
+}  // namespace fba::bench
