@@ -34,7 +34,14 @@ inline constexpr int kMaxShiftsPerSymbol = 15;
 // error a / 2^44 stays below 1 / total) and the product fits 64 bits. Saves the two integer
 // divisions per symbol that dominated decoding time.
 inline constexpr int kInverseShift = 44;
-uint64_t TotalInverse(uint32_t total);
+struct InverseTable {
+  std::array<uint64_t, kAcMaxFrequency + 2> inverse{};
+  constexpr InverseTable() {
+    for (uint32_t t = 1; t < inverse.size(); ++t) inverse[t] = ((uint64_t{1} << kInverseShift) + t - 1) / t;
+  }
+};
+inline constexpr InverseTable kInverseTable{};
+inline uint64_t TotalInverse(uint32_t total) { return kInverseTable.inverse[total]; }
 inline uint32_t DivideByTotal(uint32_t a, uint64_t inverse) {
   return static_cast<uint32_t>((a * inverse) >> kInverseShift);
 }
@@ -51,6 +58,9 @@ class AcModel {
   uint32_t cum(int s) const { return adaptive_ ? cum_[static_cast<size_t>(s)] : static_cast<uint32_t>(n_ - s); }
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
+  // The same for c = floor(num / length), without the division: c >= cum[j] exactly when
+  // num >= cum[j] * length (all below 2^30).
+  int FindSymbolScaled(uint32_t num, uint32_t length) const;
   // Halve when the total has reached 16383, then count s once more (§6.2). No-op if not
   // adaptive. (One-symbol models are never updated by the coder: their counts are unobservable.)
   void Update(int s);
@@ -58,6 +68,7 @@ class AcModel {
   uint32_t frequency(int s) const { return cum(s) - cum(s + 1); }
 
  private:
+  void Halve();
   std::vector<uint16_t> cum_;  // n + 1 entries when adaptive
   int n_ = 0;
   int last_ = 0;  // the last symbol coded (a search hint)
@@ -94,9 +105,6 @@ class ArithCoder {
   // own bits (or anywhere, in kReferenceD mode); `violation_bit` then holds the raw position.
   [[nodiscard]] bool FinishDecoding(BitReader& in, uint64_t* violation_bit);
 
-  // Bits the encoder has emitted in this segment so far (stuffing included).
-  uint64_t encoded_bits() const { return encoded_bits_; }
-
  private:
   // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3).
   void Narrow(const AcModel& m, int s) {
@@ -106,15 +114,18 @@ class ArithCoder {
     low_ = low_ + DivideByTotal(length * m.cum(s + 1), inverse);
   }
   void EmitBit(BitWriter& out, uint32_t bit);
+  void EmitBits(BitWriter& out, uint32_t bits, int count);  // count <= 16
+  void EmitRun(BitWriter& out, uint32_t bit, uint32_t count);
   void EmitBitPlusPending(BitWriter& out, uint32_t bit);
   uint32_t ReadDestuffedBit(BitReader& in);
+  uint32_t ReadDestuffedBits(BitReader& in, int count);
+  uint32_t AfterLongZeroRun(BitReader& in, uint32_t bit);
 
   uint32_t low_ = 0;
   uint32_t high_ = kAcTop;
   uint32_t pending_ = 0;  // encoder: opposite bits to follow
   uint32_t code_ = 0;     // decoder: code value
   int zero_run_ = 0;
-  uint64_t encoded_bits_ = 0;
 
   // Decoder bookkeeping for the rewind.
   Rewind rewind_ = Rewind::kRecommended;
@@ -125,5 +136,148 @@ class ArithCoder {
   uint64_t violation_index_ = 0;      // de-stuffed index of the first 0 where stuffing was due
   uint64_t violation_position_ = 0;
 };
+
+// ---------------------------------------------------------------------------------------
+// Hot paths, inline so the plane decoder's symbol loop needs no calls.
+
+inline int AcModel::FindSymbol(uint32_t c) const {
+  if (!adaptive_) return n_ - 1 - static_cast<int>(c);  // cum[k] = n - k <= c  <=>  k >= n - c
+  const uint16_t* cum = cum_.data();
+  // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
+  // usually takes a step or two. cum[0] > c and cum[n] = 0 <= c bound both walks.
+  int s = last_;
+  if (c >= cum[s]) {
+    do {
+      --s;
+    } while (c >= cum[s]);
+  } else {
+    while (cum[s + 1] > c) ++s;
+  }
+  return s;
+}
+
+inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length) const {
+  const uint16_t* cum = cum_.data();
+  int s = last_;
+  if (num >= cum[s] * length) {
+    do {
+      --s;
+    } while (num >= cum[s] * length);
+  } else {
+    while (cum[s + 1] * length > num) ++s;
+  }
+  return s;
+}
+
+inline void AcModel::Update(int s) {
+  if (!adaptive_) return;
+  uint16_t* cum = cum_.data();
+  if (cum[0] == kAcMaxFrequency) [[unlikely]] Halve();
+  for (int j = 0; j <= s; ++j) ++cum[j];
+  last_ = s;
+}
+
+// Both directions renormalise the same way (§6.3 step 4 / §6.5 step 5), without the
+// data-dependent loop. While the top bits of low and high agree (high < Q2, or low >= Q2) the
+// loop shifts them out: k = their common prefix. After that low = 0.., high = 1.., and each
+// "low >= Q1 and high < Q3" step drops the second bit while low has 1 and high has 0 there:
+// e3 = the length of that run. (Such a step keeps the top bits apart, so no prefix shift can
+// follow it.) The encoder emits the prefix (pending bits after its first bit) and defers e3
+// bits; the decoder shifts its code value through the same steps.
+inline int CommonPrefix(uint32_t low, uint32_t high) {
+  const uint32_t diff = low ^ high;
+  return diff == 0 ? 16 : __builtin_clz(diff) - 16;
+}
+inline int MiddleRun(uint32_t low, uint32_t high) {
+  const uint32_t run = ((low & ~high) & 0x7FFFu) << 17;  // bit 14 at bit 31
+  return __builtin_clz(~run);
+}
+
+inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
+  if (m.size() <= 1) return;  // a one-symbol model owns the whole interval: nothing changes
+  Narrow(m, s);
+  uint32_t low = low_, high = high_;
+  const int k = CommonPrefix(low, high);
+  if (k > 0) {
+    const uint32_t prefix = low >> (16 - k);
+    const uint32_t first = prefix >> (k - 1);
+    EmitBits(out, first, 1);
+    EmitRun(out, first ^ 1u, pending_);
+    pending_ = 0;
+    EmitBits(out, prefix & ((1u << (k - 1)) - 1), k - 1);
+    low = (low << k) & 0xFFFFu;
+    high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
+  }
+  const int e3 = MiddleRun(low, high);
+  pending_ += static_cast<uint32_t>(e3);
+  low_ = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
+  high_ = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | ((1u << e3) - 1);
+  m.Update(s);
+}
+
+inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
+  // No stuffing can fall inside when the zero run cannot reach 22 before the last bit.
+  if (zero_run_ + count <= kStuffingZeroRun) {
+    if (count == 0) return;
+    out.PutBits(bits, count);
+    zero_run_ = bits == 0 ? zero_run_ + count : __builtin_ctz(bits);
+    return;
+  }
+  for (int i = count - 1; i >= 0; --i) EmitBit(out, (bits >> i) & 1u);
+}
+
+inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
+  if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
+  const uint32_t length = high_ - low_ + 1;
+  const uint32_t total = m.total();
+  // §6.5 step 2: c = floor(num / length), with num < 2^30. Adaptive models search with
+  // num >= cum * length instead (no division); uniform ones need c itself, and a double
+  // division gives it exactly (an integer quotient is exact, any other lies at least
+  // 1/length below the next integer, far more than the rounding error).
+  const uint32_t num = (code_ - low_ + 1) * total - 1;
+  if (code_ < low_ || num >= total * length) [[unlikely]] return -1;
+  const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
+                             : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
+  Narrow(m, s);
+
+  // Renormalisation: see CommonPrefix / MiddleRun.
+  uint32_t low = low_, high = high_, code = code_;
+  const int k = CommonPrefix(low, high);
+  low = (low << k) & 0xFFFFu;
+  high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
+  const int e3 = MiddleRun(low, high);
+  const int shifts = k + e3;
+  const uint32_t bits = ReadDestuffedBits(in, shifts);
+  code = ((code << k) & 0xFFFFu) | (bits >> e3);
+  const uint32_t e3_mask = (1u << e3) - 1;
+  low_ = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
+  high_ = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | e3_mask;
+  code_ = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & e3_mask);
+  m.Update(s);
+  return s;
+}
+
+inline uint32_t ArithCoder::ReadDestuffedBits(BitReader& in, int count) {
+  // No stuffing check can fall inside the run when the zero counter cannot reach 22 before
+  // its last bit: then the bits are read at once and the counter follows from them.
+  if (zero_run_ + count <= kStuffingZeroRun && count <= 24 && in.remaining() >= static_cast<uint64_t>(count)) {
+    if (count == 0) return 0;
+    const uint32_t bits = in.ReadBitsUnchecked(count);
+    zero_run_ = bits == 0 ? zero_run_ + count : __builtin_ctz(bits);
+    destuffed_count_ += static_cast<uint64_t>(count);
+    return bits;
+  }
+  uint32_t bits = 0;
+  for (int i = 0; i < count; ++i) bits = (bits << 1) | ReadDestuffedBit(in);
+  return bits;
+}
+
+inline uint32_t ArithCoder::ReadDestuffedBit(BitReader& in) {
+  uint32_t bit = in.ReadBit();
+  if (zero_run_ >= kStuffingZeroRun) [[unlikely]] bit = AfterLongZeroRun(in, bit);
+  zero_run_ = bit ? 0 : zero_run_ + 1;
+  ++destuffed_count_;
+  return bit;
+}
 
 }  // namespace fba::codec

@@ -20,7 +20,11 @@ void BitWriter::Append(const BitWriter& other) {
     bits_ += whole * 8;
     i = whole * 8;
   }
-  for (; i < n; ++i) PutBit((other.bytes_[i >> 3] >> (7 - (i & 7))) & 1u);
+  for (; i + 8 <= n; i += 8) PutBits(other.bytes_[i >> 3], 8);
+  if (i < n) {
+    const int rest = static_cast<int>(n - i);
+    PutBits(static_cast<uint32_t>(other.bytes_[i >> 3]) >> (8 - rest), rest);
+  }
 }
 
 std::vector<uint8_t> BitWriter::TakeCompleteBytesBefore(uint64_t limit) {
@@ -35,12 +39,13 @@ std::vector<uint8_t> BitWriter::TakeCompleteBytesBefore(uint64_t limit) {
 
 std::optional<uint32_t> BitReader::PeekBits(int count) const {
   if (remaining() < static_cast<uint64_t>(count)) return std::nullopt;
-  uint32_t v = 0;
-  for (int i = 0; i < count; ++i) {
-    const uint64_t p = pos_ + static_cast<uint64_t>(i);
-    v = (v << 1) | ((data_[p >> 3] >> (7 - (p & 7))) & 1u);
-  }
-  return v;
+  if (count == 0) return 0u;
+  // Up to 40 bits from the byte holding pos_, zero past the end.
+  const uint64_t byte = pos_ >> 3;
+  const uint64_t size_bytes = size_bits_ >> 3;
+  uint64_t window = 0;
+  for (uint64_t i = 0; i < 5; ++i) window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
+  return static_cast<uint32_t>((window << (24 + (pos_ & 7))) >> (64 - count));
 }
 
 std::optional<uint32_t> BitReader::PeekNextBytealigned() const {

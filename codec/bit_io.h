@@ -33,7 +33,16 @@ class BitWriter {
   }
   // The low `count` bits of `value`, most significant first. count <= 32.
   void PutBits(uint32_t value, int count) {
-    for (int i = count - 1; i >= 0; --i) PutBit((value >> i) & 1u);
+    while (count > 0) {
+      const int used = static_cast<int>(bits_ & 7);
+      if (used == 0) bytes_.push_back(0);
+      const int room = 8 - used;
+      const int take = count < room ? count : room;
+      const uint32_t chunk = (value >> (count - take)) & ((1u << take) - 1);
+      bytes_.back() = static_cast<uint8_t>(bytes_.back() | (chunk << (room - take)));
+      bits_ += static_cast<uint64_t>(take);
+      count -= take;
+    }
   }
 
   // Absolute number of bits written so far.
@@ -90,6 +99,17 @@ class BitReader {
   uint32_t ReadBits(int count) {
     uint32_t v = 0;
     for (int i = 0; i < count; ++i) v = (v << 1) | ReadBit();
+    return v;
+  }
+  // count (1..24) bits that are known to be there (remaining() >= count).
+  uint32_t ReadBitsUnchecked(int count) {
+    const uint64_t byte = pos_ >> 3;
+    const uint64_t size_bytes = size_bits_ >> 3;
+    uint32_t window = 0;  // the 4 bytes from `byte`, zero past the end
+    for (uint64_t i = 0; i < 4; ++i)
+      window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
+    const uint32_t v = (window << (pos_ & 7)) >> (32 - count);
+    pos_ += static_cast<uint64_t>(count);
     return v;
   }
   // The next `count` (<= 32) bits without moving, or nothing if the data ends first.

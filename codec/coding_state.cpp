@@ -1,5 +1,7 @@
 #include "codec/coding_state.h"
 
+#include <cstdint>
+
 namespace fba::codec {
 
 bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
@@ -8,8 +10,17 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
   mask = h.mask;
   fap_quant = h.fap_quant;
   active_low.clear();
-  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    step[static_cast<size_t>(fap)] = FapStep(fap, fap_quant);
     if (mask.test(static_cast<size_t>(fap - 1))) active_low.push_back(static_cast<uint8_t>(fap));
+  }
+  mirror_copies.clear();
+  for (const auto& pair : LeftRightFapPairs()) {
+    const bool left = mask.test(static_cast<size_t>(pair[0] - 1));
+    const bool right = mask.test(static_cast<size_t>(pair[1] - 1));
+    if (left != right)
+      mirror_copies.emplace_back(static_cast<uint8_t>(left ? pair[0] : pair[1]), static_cast<uint8_t>(left ? pair[1] : pair[0]));
+  }
   models.ResetForIntraPlane(mask, ranges);
   have_intra = true;
   return reloaded;
@@ -30,9 +41,18 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
   symbols.flags.init_face = frame.expression.init_face ? 1 : 0;
   symbols.flags.expression_def = frame.expression.def ? 1 : 0;
   for (const uint8_t fap : state.active_low) {
-    const Status st = LowLevelToSymbol(fap, frame.value(fap), intra, state.ranges, state.fap_quant, state.recon,
-                                       symbols.low[fap]);
-    if (!st.ok()) return wrap(st);
+    // LowLevelToSymbol with the step precomputed; the slow call only to word an error.
+    const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
+    int32_t& r = state.recon.low[fap];
+    const int64_t level = LevelForStep(frame.value(fap), intra, state.step[fap], r);
+    const int64_t next = ReconForStep(level, intra, state.step[fap], r);
+    if (!range.contains(level) || !FitsInt32(next)) [[unlikely]] {
+      const Status st = LowLevelToSymbol(fap, frame.value(fap), intra, state.ranges, state.fap_quant, state.recon,
+                                         symbols.low[fap]);
+      return wrap(st.ok() ? OutOfRange("internal: fast and slow paths disagree") : st);
+    }
+    symbols.low[fap] = static_cast<int>(level - range.min);
+    r = static_cast<int32_t>(next);
   }
   return Status::Ok();
 }
@@ -44,8 +64,17 @@ Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& stat
     FBA_RETURN_IF_ERROR(
         SymbolToHighLevel(k, symbols.high[static_cast<size_t>(k)], intra, bound, state.fap_quant, state.recon));
   }
-  for (const uint8_t fap : state.active_low)
-    FBA_RETURN_IF_ERROR(SymbolToLowLevel(fap, symbols.low[fap], intra, state.ranges, state.fap_quant, state.recon));
+  // SymbolToLowLevel, inlined over the plane with the steps precomputed (the decoder's hot loop).
+  for (const uint8_t fap : state.active_low) {
+    const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
+    const int64_t level = int64_t{symbols.low[fap]} + range.min;
+    const int64_t step = state.step[fap];
+    int32_t& r = state.recon.low[fap];
+    const int64_t next = ReconForStep(level, intra, step, r);
+    if (!FitsInt32(next)) [[unlikely]]
+      return ApplyLowLevelLevel(fap, level, intra, state.fap_quant, state.recon);  // its error
+    r = static_cast<int32_t>(next);
+  }
   return Status::Ok();
 }
 

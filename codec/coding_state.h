@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
+#include <utility>
 #include <vector>
 
 #include "codec/plane_data.h"
@@ -18,6 +20,9 @@ struct CodingState {
   Reconstruction recon;
   FapMask mask;
   std::vector<uint8_t> active_low;  // masked FAPs 3..68, ascending
+  std::array<int64_t, kNumFaps + 1> step{};  // QP_i * fap_quant, [FAP number]
+  // Left/right pairs with exactly one side masked: {from, to} (D's interpolateLR, §5.5).
+  std::vector<std::pair<uint8_t, uint8_t>> mirror_copies;
   int fap_quant = 0;
   bool have_intra = false;
 

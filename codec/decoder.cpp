@@ -1,6 +1,8 @@
 #include "codec/decoder.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "codec/bit_io.h"
@@ -17,6 +19,10 @@ std::string Hex32(uint32_t v) {
 
 // Bits needed after an object start code before D's first-plane peek can be answered.
 constexpr uint64_t kPeekBits = 8 + 32;
+// How far back from a failing plane a resync looks for a start code it may have run past.
+constexpr uint64_t kResyncBacktrackBytes = 2048;
+// Resync warnings listed one by one; a hostile stream could make millions.
+constexpr int kMaxResyncWarnings = 100;
 
 }  // namespace
 
@@ -41,8 +47,14 @@ BitReader StreamDecoder::Reader() const {
 }
 
 void StreamDecoder::Compact() {
-  // Nothing before the next plane is ever read again (rewinds stay inside a plane).
-  const uint64_t keep_from = pos_ / 8;
+  // Nothing before the next plane is ever read again (rewinds stay inside a plane), except
+  // that a resync searches back to the last start code (kResyncBacktrackBytes at most).
+  uint64_t keep_from = pos_ / 8;
+  if (options_.resync) {
+    const uint64_t floor = keep_from > kResyncBacktrackBytes ? keep_from - kResyncBacktrackBytes : 0;
+    keep_from = std::max(std::min(keep_from, last_code_byte_), floor);
+  }
+  keep_from = std::max(keep_from, buf_start_byte_);  // already gone (a resync trimmed it)
   const uint64_t drop = keep_from - buf_start_byte_;
   if (drop < 4096 && drop * 2 < buf_.size()) return;
   buf_.erase(buf_.begin(), buf_.begin() + static_cast<ptrdiff_t>(drop));
@@ -51,10 +63,19 @@ void StreamDecoder::Compact() {
 
 Result<DecodeEvent> StreamDecoder::Fail(Status status, uint64_t plane_start_bit) {
   if (options_.resync && state_ != State::kObjectStart) {
-    warnings_.push_back(status.message() + "; resynchronising at the next plane start code");
     ++resyncs_;
+    if (resyncs_ <= kMaxResyncWarnings)
+      warnings_.push_back(status.message() + "; resynchronising at the next plane start code");
+    else if (resyncs_ == kMaxResyncWarnings + 1)
+      warnings_.push_back(options_.source_name + ": more than " + std::to_string(kMaxResyncWarnings) +
+                          " resynchronisations; the others are not listed");
     state_ = State::kResync;
-    resync_from_byte_ = plane_start_bit / 8 + 1;
+    // Search from just after the last plane start code decoded through: a corrupt plane can
+    // decode without a detectable error and run past the start codes that followed it. At most
+    // kResyncBacktrackBytes back, and never again from a start code already tried (no loops).
+    const uint64_t failed_byte = plane_start_bit / 8;
+    const uint64_t floor = failed_byte > kResyncBacktrackBytes ? failed_byte - kResyncBacktrackBytes : 0;
+    resync_from_byte_ = std::max({last_code_byte_ + 1, floor, next_untried_byte_, uint64_t{4}});
     state_coding_.have_intra = false;  // only an intra plane can restart decoding
     at_start_code_ = false;
     return status;  // Next() sees State::kResync and carries on
@@ -120,8 +141,9 @@ Result<DecodeEvent> StreamDecoder::Resync() {
         state_ = State::kDone;
         return DecodeEvent::kEndOfStream;
       }
-      // Keep the last 3 bytes: a prefix may straddle the next chunk.
-      const uint64_t keep = buf_.size() > 3 ? buf_.size() - 3 : 0;
+      // Keep the last 4 bytes: a prefix may straddle the next chunk, and the byte before a
+      // start code holds its stuffing.
+      const uint64_t keep = buf_.size() > 4 ? buf_.size() - 4 : 0;
       buf_.erase(buf_.begin(), buf_.begin() + static_cast<ptrdiff_t>(keep));
       buf_start_byte_ += keep;
       resync_from_byte_ = buf_start_byte_;
@@ -137,7 +159,9 @@ Result<DecodeEvent> StreamDecoder::Resync() {
       return DecodeEvent::kEndOfStream;
     }
     if (IsPlaneStartCode(code)) {
+      next_untried_byte_ = byte + 1;
       pos_ = byte * 8;
+      Compact();
       at_start_code_ = true;
       first_plane_ = false;
       state_ = State::kPlanes;
@@ -152,12 +176,23 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
   BitReader r = Reader();
   r.Seek(pos_);
   if (!eof_ && r.remaining() < need_bits_) return DecodeEvent::kNeedMoreData;
-  const uint64_t plane_start = pos_;
+  uint64_t plane_start = pos_;
+  if (at_start_code_) {
+    // Found by resync: the plane begins with its next_start_code stuffing ('0' then '1's up to
+    // the code), as a plane found in sequence does.
+    const uint64_t byte = pos_ / 8;
+    if (byte > buf_start_byte_) {
+      const uint8_t before = buf_[byte - 1 - buf_start_byte_];
+      const int ones = __builtin_ctz(~uint32_t{before});
+      if (ones < 8) plane_start = pos_ - 1 - static_cast<uint64_t>(ones);
+    }
+  }
   ErrorContext ctx{&options_.source_name, planes_};
 
-  // After each plane D looks for the end code at the next byte boundary (§1.2).
+  // After each plane D looks for the end code at the next byte boundary (§1.2); at the start
+  // of each plane it looks for a plane start code at the same place.
+  const std::optional<uint32_t> peek = at_start_code_ ? std::nullopt : r.PeekNextBytealigned();
   if (!first_plane_ && !at_start_code_) {
-    const auto peek = r.PeekNextBytealigned();
     if (!peek) {
       if (!eof_) {
         need_bits_ = kPeekBits;
@@ -183,33 +218,39 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
 
   // Optional plane start code.
   bool start_code = false;
+  uint64_t code_byte = 0;
+  std::string old_code_warning;  // reported once the plane is past every wait for input
   if (at_start_code_) {
+    if (r.remaining() < 32 && !eof_) {
+      need_bits_ = 32;
+      return DecodeEvent::kNeedMoreData;
+    }
+    code_byte = pos_ / 8;
     const uint32_t code = r.ReadBits(32);
     start_code = true;
-    at_start_code_ = false;
     if (code != kPlaneStartCode)
-      warnings_.push_back(ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(code) + " accepted")
-                              .message());
+      old_code_warning = ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(code) + " accepted")
+                             .message();
   } else {
-    const auto peek = r.PeekNextBytealigned();
     if (!peek && !eof_) {
       need_bits_ = kPeekBits;
       return DecodeEvent::kNeedMoreData;
     }
     if (peek && IsPlaneStartCode(*peek)) {
       r.SkipToByteBoundaryD();
+      code_byte = r.position() / 8;
       r.ReadBits(32);
       start_code = true;
       if (*peek != kPlaneStartCode)
-        warnings_.push_back(
-            ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(*peek) + " accepted").message());
+        old_code_warning =
+            ErrorAt(StatusCode::kOk, ctx, plane_start, "old plane start code " + Hex32(*peek) + " accepted").message();
     }
   }
 
   // Header: parsed without touching the decoder state, so running out of buffered input here
   // just means waiting for more.
   PlaneHeader header;
-  ReadVisitor fixed(r, ctx);
+  ReadVisitor fixed(r, ctx, &skip_progress_);
   if (Status st = VisitPlaneHeader(fixed, header); !st.ok()) {
     if (st.code() == StatusCode::kTruncated && !eof_) {
       need_bits_ = r.end_position() - plane_start + 64;
@@ -223,14 +264,20 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
                 plane_start);
 
   const FapMask& mask = header.is_intra ? header.face.mask : state_coding_.mask;
-  size_t low_count = 0;
-  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) low_count += mask.test(static_cast<size_t>(fap - 1));
+  size_t low_count = state_coding_.active_low.size();
+  if (header.is_intra) {
+    low_count = 0;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) low_count += mask.test(static_cast<size_t>(fap - 1));
+  }
   const uint64_t bound = PlaneDataReadBound(mask, low_count);
   if (!eof_ && r.remaining() < bound) {
     need_bits_ = r.position() - plane_start + bound;
     return DecodeEvent::kNeedMoreData;
   }
   need_bits_ = 0;
+  skip_progress_ = {};
+  at_start_code_ = false;
+  if (!old_code_warning.empty()) warnings_.push_back(old_code_warning);
 
   // From here on the state changes; any failure is final for this plane.
   PlaneInfo info;
@@ -253,6 +300,7 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
 
   pos_ = r.position();
   info.bits = pos_ - plane_start;
+  if (start_code) last_code_byte_ = code_byte;
   ApplyTiming(header, info);
   out.plane = info;
   FinishFrame(symbols_, out);
@@ -292,36 +340,26 @@ void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
 
 void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) {
   const CodingState& st = state_coding_;
-  // D's output: coded FAPs take their reconstruction, the others hold their last value.
+  // D's output: coded FAPs take their reconstruction, the others hold their last value, and
+  // a pair with one side coded copies it to the other (§5.5).
   for (const uint8_t fap : st.active_low) output_.values[fap - 1u] = st.recon.low[fap];
-  FapFrame& f = out.frame;
-  f = output_;
   out.mirrored.reset();
   if (options_.lr_copy) {
-    for (const auto& pair : LeftRightFapPairs()) {
-      const bool left = st.mask.test(static_cast<size_t>(pair[0] - 1));
-      const bool right = st.mask.test(static_cast<size_t>(pair[1] - 1));
-      if (left == right) continue;
-      const int from = left ? pair[0] : pair[1];
-      const int to = left ? pair[1] : pair[0];
-      output_.values[static_cast<size_t>(to - 1)] = output_.values[static_cast<size_t>(from - 1)];
-      out.mirrored.set(static_cast<size_t>(to - 1));
+    for (const auto& [from, to] : st.mirror_copies) {
+      output_.values[to - 1u] = output_.values[from - 1u];
+      out.mirrored.set(to - 1u);
     }
-    f.values = output_.values;
   }
-  if (st.mask.test(0)) {
-    f.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2], st.recon.high[kVisemeBlend],
-                symbols.flags.viseme_def};
-    output_.viseme = f.viseme;
-  }
-  if (st.mask.test(1)) {
-    f.expression = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
-                    st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
-                    symbols.flags.init_face, symbols.flags.expression_def};
-    output_.expression = f.expression;
-  }
-  f.mask = st.mask;
-  f.frame_number = out.plane.frame_index;
+  if (st.mask.test(0))
+    output_.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2], st.recon.high[kVisemeBlend],
+                      symbols.flags.viseme_def};
+  if (st.mask.test(1))
+    output_.expression = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
+                          st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
+                          symbols.flags.init_face, symbols.flags.expression_def};
+  output_.mask = st.mask;
+  output_.frame_number = out.plane.frame_index;
+  out.frame = output_;
 }
 
 DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& options) {

@@ -95,12 +95,15 @@ class StreamDecoder {
   uint64_t buf_start_byte_ = 0;  // stream offset of buf_[0]
   uint64_t pos_ = 0;             // absolute bit position of the next plane
   uint64_t need_bits_ = 0;       // do not retry before this many bits are buffered past pos_
+  SkipChainProgress skip_progress_;  // a long skip chain read so far, for the retry
   bool eof_ = false;
   State state_ = State::kObjectStart;
   Status failure_;
   bool first_plane_ = true;
   bool at_start_code_ = false;  // after a resync: pos_ is the first byte of a plane start code
   uint64_t resync_from_byte_ = 0;
+  uint64_t next_untried_byte_ = 0;  // resync never resumes at a start code before this byte
+  uint64_t last_code_byte_ = 0;     // byte offset of the last plane start code decoded through
   int resyncs_ = 0;
   bool end_code_seen_ = false;
   int64_t planes_ = 0;

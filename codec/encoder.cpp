@@ -23,6 +23,8 @@ Result<Encoder> Encoder::Create(const EncoderOptions& options) {
   if (!(options.fps > 0)) return InvalidArgument("frame rate " + std::to_string(options.fps) + " must be positive");
   if (options.send_frame_rate) FBA_RETURN_IF_ERROR(SetFrameRate(options.fps, probe));
   Encoder enc(options);
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+    enc.steps_[static_cast<size_t>(fap)] = FapStep(fap, options.fap_quant);
   enc.out_.PutBits(kObjectStartCode, 32);
   return enc;
 }
@@ -76,6 +78,7 @@ Status Encoder::ExtendPlan() {
   while (plan_.length < pending_.size() && !plan_.closed) {
     const PendingFrame& f = pending_[plan_.length];
     if (plan_.length == 0) {
+      plan_.coded_mask = CodedMask(f.frame);
       // The limits a value must fit: code 31 when the encoder sends the sets, D's defaults (as
       // D will hold them at this plane) when it does not.
       plan_.limits = state_.ranges;
@@ -84,17 +87,18 @@ Status Encoder::ExtendPlan() {
         MinMaxSets widest;
         widest.present = {true, true, true, true};
         for (auto& set : widest.codes) set.fill(kMaxRangeCode);
-        plan_.limits.ApplyMinMax(widest, f.frame.mask, q);
+        plan_.limits.ApplyMinMax(widest, plan_.coded_mask, q);
       }
       plan_.recon = state_.recon;
       plan_.pred_min.fill(0);
       plan_.pred_max.fill(0);
       CodingState probe;
       probe.ranges = plan_.limits;
-      probe.mask = f.frame.mask;
+      probe.mask = plan_.coded_mask;
       probe.fap_quant = q;
+      probe.step = steps_;
       for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
-        if (f.frame.has(fap)) probe.active_low.push_back(static_cast<uint8_t>(fap));
+        if (probe.mask.test(static_cast<size_t>(fap - 1))) probe.active_low.push_back(static_cast<uint8_t>(fap));
       probe.recon = plan_.recon;
       PlaneSymbols symbols;
       if (Status st = FrameToSymbols(f.frame, true, probe, symbols, FrameLabel(f)); !st.ok())
@@ -106,8 +110,9 @@ Status Encoder::ExtendPlan() {
       plan_.length = 1;
       continue;
     }
-    if (plan_.length >= std::min(plan_.max_length, static_cast<size_t>(options_.intra_period)) || f.frame.mask != pending_[0].frame.mask ||
-        f.extras.force_intra || !PredictedFrameFits(f.frame)) {
+    if (plan_.length >= std::min(plan_.max_length, static_cast<size_t>(options_.intra_period)) ||
+        f.frame.mask != pending_[0].frame.mask || f.extras.force_intra || CodedMask(f.frame) != plan_.coded_mask ||
+        !PredictedFrameFits(f.frame)) {
       plan_.closed = true;
       break;
     }
@@ -116,20 +121,37 @@ Status Encoder::ExtendPlan() {
   return Status::Ok();
 }
 
+FapMask Encoder::CodedMask(const FapFrame& frame) const {
+  FapMask mask = frame.mask;
+  if (!options_.mirror_pairs) return mask;
+  // A right FAP equal to its left twin (same step, so equal reconstructions) is left out: D's
+  // left/right copy restores it after each plane (§5.5).
+  for (const auto& pair : LeftRightFapPairs()) {
+    if (frame.has(pair[0]) && frame.has(pair[1]) && frame.value(pair[0]) == frame.value(pair[1]) &&
+        Fap(pair[0]).qp == Fap(pair[1]).qp)
+      mask.reset(static_cast<size_t>(pair[1] - 1));
+  }
+  return mask;
+}
+
 bool Encoder::PredictedFrameFits(const FapFrame& frame) {
   const int q = options_.fap_quant;
   Reconstruction trial = plan_.recon;
   std::array<int64_t, kNumFaps + 1> levels{};
+  const FapMask& mask = plan_.coded_mask;
+  auto coded = [&](int fap) { return mask.test(static_cast<size_t>(fap - 1)); };
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    if (!frame.has(fap)) continue;
-    const int64_t level = LowLevelLevel(fap, frame.value(fap), false, q, trial);
-    if (!plan_.limits.pred(fap).contains(level)) return false;
-    if (!ApplyLowLevelLevel(fap, level, false, q, trial).ok()) return false;
-    levels[static_cast<size_t>(fap)] = level;
+    if (!coded(fap)) continue;
+    const size_t f = static_cast<size_t>(fap);
+    const int64_t level = LevelForStep(frame.value(fap), false, steps_[f], trial.low[f]);
+    const int64_t next = ReconForStep(level, false, steps_[f], trial.low[f]);
+    if (!plan_.limits.pred(fap).contains(level) || !FitsInt32(next)) return false;
+    trial.low[f] = static_cast<int32_t>(next);
+    levels[f] = level;
   }
   const std::array<int, kNumHighLevel> high = HighLevelValues(frame);
   for (int k = 0; k < kNumHighLevel; ++k) {
-    if (!frame.has(k <= kVisemeBlend ? 1 : 2)) continue;
+    if (!coded(k <= kVisemeBlend ? 1 : 2)) continue;
     int symbol = 0;
     if (!HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, plan_.limits.high_level_bound(), q, trial, symbol)
              .ok())
@@ -137,7 +159,7 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
   }
   plan_.recon = trial;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    if (!frame.has(fap)) continue;
+    if (!coded(fap)) continue;
     plan_.pred_min[static_cast<size_t>(fap)] = std::min(plan_.pred_min[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
     plan_.pred_max[static_cast<size_t>(fap)] = std::max(plan_.pred_max[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
   }
@@ -172,7 +194,7 @@ IntraFaceHeader Encoder::ChooseIntraHeader(const PeriodPlan& plan, const FapMask
 
 Status Encoder::EncodePeriod(bool last_of_stream) {
   const size_t length = plan_.length;
-  const IntraFaceHeader face = ChooseIntraHeader(plan_, pending_[0].frame.mask);
+  const IntraFaceHeader face = ChooseIntraHeader(plan_, plan_.coded_mask);
   std::vector<SegmentEnd> ends;
   size_t done = 0;
   for (size_t i = 0; i < length; ++i) {
@@ -197,7 +219,7 @@ Status Encoder::EncodePeriod(bool last_of_stream) {
       if (fits.ok() && plan_.length == 1) {
         ++short_plane_intras_;
         PendingFrame g = pending_[0];
-        const IntraFaceHeader single_face = ChooseIntraHeader(plan_, g.frame.mask);
+        const IntraFaceHeader single_face = ChooseIntraHeader(plan_, plan_.coded_mask);
         BitWriter intra_plane;
         ends.clear();
         FBA_RETURN_IF_ERROR(EncodePlane(g, &single_face, intra_plane, ends));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ struct EncoderOptions {
   // with all bits set instead of type 3 for full groups.
   int partial_mask_type = kGroupMask;
   bool explicit_full_groups = false;
+  // Leave out the right FAP of a left/right pair whose values are equal through an intra
+  // period; D's left/right copy (§5.5) restores it. Roughly a third fewer coded FAPs on
+  // symmetric tracks, but a decoder without that copy (or a .fap writer that keeps only the
+  // coded mask, like E's) loses those FAPs. Off by default.
+  bool mirror_pairs = false;
   std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
 };
 
@@ -95,7 +101,8 @@ class Encoder {
     size_t max_length = SIZE_MAX;
     bool closed = false;
     Reconstruction recon;
-    RangeState limits;  // the ranges a frame must fit for the period to go on
+    FapMask coded_mask;  // the frames' mask, less the FAPs mirror_pairs leaves to D's copy
+    RangeState limits;   // the ranges a frame must fit for the period to go on
     std::array<int64_t, kNumFaps + 1> intra_level{};
     std::array<int64_t, kNumFaps + 1> pred_min{};
     std::array<int64_t, kNumFaps + 1> pred_max{};
@@ -104,6 +111,7 @@ class Encoder {
   Status EncodeBuffered(bool flush_all);
   Status ExtendPlan();
   bool PredictedFrameFits(const FapFrame& frame);
+  FapMask CodedMask(const FapFrame& frame) const;
   Status EncodePeriod(bool last_of_stream);
   IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;
   Status EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
@@ -115,6 +123,7 @@ class Encoder {
   std::string FrameLabel(const PendingFrame& f) const;
 
   EncoderOptions options_;
+  std::array<int64_t, kNumFaps + 1> steps_{};  // QP_i * fap_quant
   BitWriter out_;
   CodingState state_;
   std::vector<PendingFrame> pending_;

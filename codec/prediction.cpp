@@ -5,10 +5,6 @@
 namespace fba::codec {
 namespace {
 
-bool FitsInt32(int64_t v) {
-  return v >= std::numeric_limits<int32_t>::min() && v <= std::numeric_limits<int32_t>::max();
-}
-
 std::string RangeText(const LevelRange& r) { return "[" + std::to_string(r.min) + ", " + std::to_string(r.max) + "]"; }
 
 bool IsSelect(int k) {

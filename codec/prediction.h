@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <climits>
 #include <string>
 
 #include "codec/syntax.h"
@@ -104,6 +105,15 @@ Status LowLevelToSymbol(int fap, int64_t value, bool intra, const RangeState& ra
                         Reconstruction& recon, int& symbol);
 Status SymbolToLowLevel(int fap, int symbol, bool intra, const RangeState& ranges, int fap_quant,
                         Reconstruction& recon);
+
+// Level and reconstruction with the step already known (the hot loops' form of the two below).
+inline int64_t LevelForStep(int64_t value, bool intra, int64_t step, int32_t recon) {
+  return Quantise(intra ? value : value - recon, step);
+}
+inline int64_t ReconForStep(int64_t level, bool intra, int64_t step, int32_t recon) {
+  return (intra ? 0 : int64_t{recon}) + (step == 0 ? level : level * step);
+}
+inline bool FitsInt32(int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; }
 
 // The level a value would be coded with (no range check); used by the range chooser.
 int64_t LowLevelLevel(int fap, int64_t value, bool intra, int fap_quant, const Reconstruction& recon);

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <climits>
 #include <string>
 
 #include "codec/bit_io.h"
@@ -122,15 +123,41 @@ class WriteVisitor {
   Status Fail(StatusCode code, const std::string& message) const { return {code, "encoder: " + message}; }
   Status FailAt(StatusCode code, uint64_t, const std::string& message) const { return Fail(code, message); }
   uint64_t position() const { return out_.position(); }
+  int64_t ResumeSkipChain() { return 0; }
+  void NoteSkipChain(int64_t) {}
 
  private:
   BitWriter& out_;
 };
 
+// How far a reader got through a skip_frames chunk chain: where the chain's chunks start, the
+// position after the last complete run of 15s, and their sum. Lets a streaming reader that
+// ran out of input resume in O(1) instead of rescanning a chain of up to 2^24 / 15 chunks.
+struct SkipChainProgress {
+  uint64_t chain_start = UINT64_MAX;
+  uint64_t resume_at = 0;
+  int64_t total = 0;
+};
+
 class ReadVisitor {
  public:
   static constexpr bool kReading = true;
-  ReadVisitor(BitReader& in, const ErrorContext& ctx) : in_(in), ctx_(ctx) {}
+  ReadVisitor(BitReader& in, const ErrorContext& ctx, SkipChainProgress* skip = nullptr)
+      : in_(in), ctx_(ctx), skip_(skip) {}
+  int64_t ResumeSkipChain() {
+    if (!skip_) return 0;
+    if (skip_->chain_start != in_.position()) {
+      *skip_ = {in_.position(), in_.position(), 0};
+      return 0;
+    }
+    in_.Seek(skip_->resume_at);
+    return skip_->total;
+  }
+  void NoteSkipChain(int64_t total) {
+    if (!skip_) return;
+    skip_->resume_at = in_.position();
+    skip_->total = total;
+  }
   Status Bits(int count, int& field, const char* name) {
     const uint64_t at = in_.position();
     if (in_.remaining() < static_cast<uint64_t>(count))
@@ -168,6 +195,7 @@ class ReadVisitor {
  private:
   BitReader& in_;
   const ErrorContext& ctx_;
+  SkipChainProgress* skip_;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -194,8 +222,10 @@ Status VisitTemporalHeader(V& v, bool is_intra, TemporalHeader& h) {
   if (h.skip_frames) {
     // Chunks of 4 bits, summed; another follows while a chunk is 15. The writer splits
     // frames_to_skip the same way (15, 15, ..., remainder < 15).
+    // A reader that ran out of input inside a long chain resumes after the chunks it has
+    // already summed (see SkipChainProgress) instead of rescanning them.
     int64_t remaining = V::kReading ? 0 : h.frames_to_skip;
-    int64_t total = 0;
+    int64_t total = v.ResumeSkipChain();
     for (;;) {
       int chunk = V::kReading ? 0 : static_cast<int>(remaining < 15 ? remaining : 15);
       FBA_RETURN_IF_ERROR(v.Bits(4, chunk, "number_of_frames_to_skip"));
@@ -205,6 +235,7 @@ Status VisitTemporalHeader(V& v, bool is_intra, TemporalHeader& h) {
         return v.Fail(StatusCode::kBitstreamError, "number_of_frames_to_skip exceeds " +
                                                        std::to_string(kMaxFramesToSkip));
       if (chunk < 15) break;
+      v.NoteSkipChain(total);
     }
     h.frames_to_skip = total;
   } else {

@@ -1,14 +1,15 @@
 // Codec benchmark: bits per frame of every file at several quantisers, and encode / decode
 // speed in frames per second (single thread).
 //
-//   fba_codec_bench [--quant 0,1,4,8,31] [--intra-period 1000] [--naive] [--speed]
+//   fba_codec_bench [--quant 0,1,4,8,31] [--intra-period 1000] [--naive] [--mirror-pairs]
+//                   [--speed [--speed-quant 1]]
 //                   [--csv bitrate.csv] [--root DIR] FILE.fap...
 //
 // --naive sends range code 31 everywhere (E's API default). --csv writes
 // "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds), files
 // named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,7 +24,8 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Process CPU time: the figures stay meaningful on a machine shared with other jobs.
+double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 std::vector<int> ParseList(const std::string& s) {
   std::vector<int> out;
@@ -37,12 +39,12 @@ std::vector<int> ParseList(const std::string& s) {
 template <class F>
 double Rate(F&& fn, double min_seconds = 0.5) {
   int calls = 0;
-  const auto start = Clock::now();
+  const double start = CpuSeconds();
   double elapsed = 0;
   do {
     fn();
     ++calls;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    elapsed = CpuSeconds() - start;
   } while (elapsed < min_seconds);
   return calls / elapsed;
 }
@@ -52,7 +54,8 @@ double Rate(F&& fn, double min_seconds = 0.5) {
 int main(int argc, char** argv) {
   std::vector<int> quants = {0, 1, 4, 8, 31};
   int intra_period = 1000;
-  bool naive = false, speed = false;
+  bool naive = false, speed = false, mirror = false;
+  int speed_quant = 1;
   std::string csv_path, root;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -68,6 +71,8 @@ int main(int argc, char** argv) {
     else if (a == "--intra-period") intra_period = std::atoi(next().c_str());
     else if (a == "--naive") naive = true;
     else if (a == "--speed") speed = true;
+    else if (a == "--speed-quant") speed_quant = std::atoi(next().c_str());
+    else if (a == "--mirror-pairs") mirror = true;
     else if (a == "--csv") csv_path = next();
     else if (a == "--root") root = next();
     else files.push_back(a);
@@ -80,7 +85,8 @@ int main(int argc, char** argv) {
   std::string csv = "file,quant,frames,bits,bits_per_frame\n";
   std::printf("%-28s %6s", "file", "frames");
   for (int q : quants) std::printf("   q=%-3d", q);
-  std::printf("   (bits/frame, intra period %d%s)\n", intra_period, naive ? ", code 31" : "");
+  std::printf("   (bits/frame, intra period %d%s%s)\n", intra_period, naive ? ", code 31" : "",
+              mirror ? ", mirrored pairs" : "");
   std::vector<double> sums(quants.size(), 0.0);
   std::vector<int> counts(quants.size(), 0);
   double enc_frames = 0, enc_seconds = 0, dec_frames = 0, dec_seconds = 0;
@@ -101,6 +107,7 @@ int main(int argc, char** argv) {
       opt.intra_period = intra_period;
       opt.ranges = naive ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
       opt.source_name = name;
+      opt.mirror_pairs = mirror;
       auto enc = fba::codec::EncodeTrack(track, opt);
       if (!enc.ok()) {
         std::printf("   %-7s", "error");
@@ -121,7 +128,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "\n%s q=%d: decode failed: %s\n", name.c_str(), quants[qi], dec.error.message().c_str());
         return 1;
       }
-      if (speed && quants[qi] == 1) {
+      if (speed && quants[qi] == speed_quant) {
         const double e = Rate([&] { (void)fba::codec::EncodeTrack(track, opt); });
         enc_frames += e * static_cast<double>(track.frames.size());
         enc_seconds += 1;
@@ -148,8 +155,8 @@ int main(int argc, char** argv) {
   }
   std::printf("\n");
   if (speed && enc_seconds > 0) {
-    std::printf("speed at q=1 (mean over files): encode %.0f frames/s, decode %.0f frames/s\n",
-                enc_frames / enc_seconds, dec_frames / dec_seconds);
+    std::printf("speed at q=%d (mean over files, CPU time): encode %.0f frames/s, decode %.0f frames/s\n",
+                speed_quant, enc_frames / enc_seconds, dec_frames / dec_seconds);
   }
   if (!csv_path.empty()) {
     const fba::Status st = fba::WriteFileAtomic(csv_path, csv);
