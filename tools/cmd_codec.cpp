@@ -1,6 +1,7 @@
 // fba encode / fba decode, and the .fba part of fba info.
 //
 //   fba encode IN.fap -o OUT.fba [--quant Q] [--intra-period N] [--start-codes] [--ranges R]
+//                                [--mirror-pairs]
 //   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
@@ -86,6 +87,7 @@ struct EncodeArgs {
   int quant = 1;
   int intra_period = 1000;
   bool start_codes = false;
+  bool mirror_pairs = false;
   std::string ranges = "tight";
 };
 
@@ -100,6 +102,7 @@ void RunEncode(const EncodeArgs& a) {
   opt.fap_quant = a.quant;
   opt.intra_period = a.intra_period;
   opt.plane_start_codes = a.start_codes;
+  opt.mirror_pairs = a.mirror_pairs;
   opt.fps = read.track.fps > 0 ? read.track.fps : 25.0;
   opt.source_name = name;
   static const std::map<std::string, codec::RangeChoice> kRanges = {
@@ -195,6 +198,9 @@ void AddCodecCommands(CLI::App& app) {
                   "at most N frames per intra period (default 1000); mask changes also start one")
       ->check(CLI::Range(1, 1 << 30));
   enc->add_flag("--start-codes", enc_args->start_codes, "plane start code before every intra plane (random access)");
+  enc->add_flag("--mirror-pairs", enc_args->mirror_pairs,
+                "leave out right FAPs equal to their left twin; the decoder's left/right copy restores them "
+                "(about a third fewer bits on symmetric tracks; needs a decoder with that copy)");
   enc->add_option("--ranges", enc_args->ranges,
                   "min/max choice: tight (smallest codes per period, default), full (code 31), defaults (none sent)")
       ->check(CLI::IsMember({"tight", "full", "defaults"}));

@@ -197,5 +197,28 @@ TEST(RoundTrip, LeftRightCopyFillsTheMissingSide) {
   ExpectSameFaps(t, off.track);
 }
 
+TEST(RoundTrip, MirrorPairsLeavesRightTwinsToTheLeftRightCopy) {
+  // A symmetric face: every right FAP equals its left twin.
+  FapTrack t = SmoothTrack(12, 60, Lips() | RangeMask(19, 42), 40);
+  for (FapFrame& f : t.frames)
+    for (const auto& pair : LeftRightFapPairs())
+      if (f.has(pair[0]) && f.has(pair[1])) f.values[static_cast<size_t>(pair[1] - 1)] = f.value(pair[0]);
+  t.frames[40].values[6] += 5;  // FAP 7 differs once: that period must code it
+  EncoderOptions plain;
+  plain.fap_quant = 0;
+  plain.intra_period = 30;
+  EncoderOptions mirror = plain;
+  mirror.mirror_pairs = true;
+  const auto a = testing::EncodeOrDie(t, plain);
+  const auto b = testing::EncodeOrDie(t, mirror);
+  EXPECT_LT(b.size() * 4, a.size() * 3);
+  const DecodeResult dec = DecodeStream(b);
+  ASSERT_TRUE(dec.error.ok()) << dec.error.message();
+  ExpectSameFaps(t, dec.track);  // coded mask + copied twins = the input mask
+  EXPECT_TRUE(dec.frames[10].mirrored.test(6));  // FAP 7 came from FAP 6
+  EXPECT_FALSE(dec.frames[40].mirrored.test(6));
+  EXPECT_TRUE(dec.frames[40].plane.intra);  // the unequal frame starts its own period
+}
+
 }  // namespace
 }  // namespace fba::codec
