@@ -143,7 +143,7 @@ void RunDecode(const DecodeArgs& a) {
   opt.resync = a.resync;
   codec::StreamDecoder decoder(opt);
   FapTrack track;
-  track.name = std::filesystem::path(name).stem().string();
+  track.name = is_stdin ? "fba" : std::filesystem::path(name).stem().string();
   codec::DecodedFrame frame;
   std::vector<uint8_t> chunk(1 << 16);
   Status failure;
