@@ -6,6 +6,7 @@ add_library(fba_codec STATIC
   prediction.cpp
   plane_data.cpp
   coding_state.cpp
+  level_choice.cpp
   encoder.cpp
   decoder.cpp
 )

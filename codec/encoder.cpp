@@ -1,6 +1,9 @@
 #include "codec/encoder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <utility>
 
 namespace fba::codec {
@@ -10,11 +13,22 @@ namespace {
 // byte further when x is already aligned (§1.2).
 uint64_t PeekWindow(uint64_t x) { return (x % 8 == 0) ? x + 8 : (x + 7) / 8 * 8; }
 
+// Bits of a plane inside D's peek window below which the window cannot hold a start code
+// (see MayPoseAsStartCode).
+constexpr uint64_t kSafePeekBits = 21;
+
+bool InInt32Range(int64_t v) {
+  return v >= std::numeric_limits<int32_t>::min() && v <= std::numeric_limits<int32_t>::max();
+}
+
 }  // namespace
 
 Result<Encoder> Encoder::Create(const EncoderOptions& options) {
   if (options.fap_quant < 0 || options.fap_quant > kMaxFapQuant)
     return InvalidArgument("fap_quant " + std::to_string(options.fap_quant) + " is outside 0..31");
+  if (options.max_error < 0 || options.max_error > kMaxErrorBound)
+    return InvalidArgument("max error " + std::to_string(options.max_error) + " is outside 0.." +
+                           std::to_string(kMaxErrorBound));
   if (options.intra_period < 1)
     return InvalidArgument("intra period " + std::to_string(options.intra_period) + " must be at least 1 frame");
   if (options.partial_mask_type != kGroupMask && options.partial_mask_type != kGroupMaskInterpolate)
@@ -37,7 +51,7 @@ Status Encoder::AddFrame(const FapFrame& frame, const FrameExtras& extras) {
   if (finished_) return InvalidArgument("encoder: frame added after Finish()");
   if (extras.frames_to_skip < 0 || extras.frames_to_skip > kMaxFramesToSkip)
     return InvalidArgument("encoder: frames_to_skip " + std::to_string(extras.frames_to_skip) + " is out of range");
-  pending_.push_back({frame, extras, frames_added_++});
+  pending_.push_back({frame, extras, frames_added_++, frame});
   return EncodeBuffered(false);
 }
 
@@ -63,22 +77,27 @@ std::vector<uint8_t> Encoder::TakeBytes() {
 
 Status Encoder::EncodeBuffered(bool flush_all) {
   for (;;) {
-    FBA_RETURN_IF_ERROR(ExtendPlan());
+    FBA_RETURN_IF_ERROR(ExtendPlan(flush_all));
     if (plan_.length == 0) return Status::Ok();
     // A period is encoded once it is complete and we know whether a frame follows it (the last
     // plane of the stream gets special care), or when flushing.
     const bool known_follow = pending_.size() > plan_.length;
     if (!flush_all && !(plan_.closed && known_follow)) return Status::Ok();
+    if (options_.max_error > 0) KeepPlainLevelsWhereCheaper();
     FBA_RETURN_IF_ERROR(EncodePeriod(/*last_of_stream=*/!known_follow));
   }
 }
 
-Status Encoder::ExtendPlan() {
+Status Encoder::ExtendPlan(bool flush_all) {
   const int q = options_.fap_quant;
   while (plan_.length < pending_.size() && !plan_.closed) {
-    const PendingFrame& f = pending_[plan_.length];
+    PendingFrame& f = pending_[plan_.length];
+    const bool choose = options_.max_error > 0 && !replanning_;
+    if (choose) f.frame = f.input;  // a frame planned again (a new period, a guard intra) starts afresh
     if (plan_.length == 0) {
-      plan_.coded_mask = CodedMask(f.frame);
+      // The error-bounded intra choice looks one frame ahead.
+      if (choose && pending_.size() < 2 && !flush_all) return Status::Ok();
+      plan_.coded_mask = CodedMask(f.input);
       // The limits a value must fit: code 31 when the encoder sends the sets, D's defaults (as
       // D will hold them at this plane) when it does not.
       plan_.limits = state_.ranges;
@@ -89,6 +108,7 @@ Status Encoder::ExtendPlan() {
         for (auto& set : widest.codes) set.fill(kMaxRangeCode);
         plan_.limits.ApplyMinMax(widest, plan_.coded_mask, q);
       }
+      if (choose) ChooseIntraLevels(0);
       plan_.recon = state_.recon;
       plan_.pred_min.fill(0);
       plan_.pred_max.fill(0);
@@ -111,8 +131,13 @@ Status Encoder::ExtendPlan() {
       continue;
     }
     if (plan_.length >= std::min(plan_.max_length, static_cast<size_t>(options_.intra_period)) ||
-        f.frame.mask != pending_[0].frame.mask || f.extras.force_intra || CodedMask(f.frame) != plan_.coded_mask ||
-        !PredictedFrameFits(f.frame)) {
+        f.frame.mask != pending_[0].frame.mask || f.extras.force_intra || CodedMask(f.input) != plan_.coded_mask) {
+      plan_.closed = true;
+      break;
+    }
+    if (choose) ChoosePredictedLevels(plan_.length);
+    if (!PredictedFrameFits(f.frame)) {
+      if (choose) f.frame = f.input;
       plan_.closed = true;
       break;
     }
@@ -162,8 +187,112 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
     if (!coded(fap)) continue;
     plan_.pred_min[static_cast<size_t>(fap)] = std::min(plan_.pred_min[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
     plan_.pred_max[static_cast<size_t>(fap)] = std::max(plan_.pred_max[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
+    if (options_.max_error > 0) plan_.level_counts.Count(fap, levels[static_cast<size_t>(fap)]);
   }
   return true;
+}
+
+// Error-bounded mode: replace each coded low-level value by the reconstruction of the chosen
+// level. The plain quantiser maps that value back to exactly the chosen level (a multiple of
+// the step quantises to itself), so the planner's tight ranges and the plane writer code the
+// choice as made here.
+void Encoder::ChooseIntraLevels(size_t index) {
+  FapFrame& frame = pending_[index].frame;
+  const FapFrame* next = index + 1 < pending_.size() ? &pending_[index + 1].input : nullptr;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!plan_.coded_mask.test(static_cast<size_t>(fap - 1))) continue;
+    const int64_t step = FapStep(fap, options_.fap_quant);
+    std::optional<int64_t> next_value;
+    if (next && next->has(fap)) next_value = next->value(fap);
+    const int64_t level =
+        ChooseIntraLevel(frame.value(fap), step, options_.max_error, plan_.limits.intra(fap), next_value);
+    const int64_t value = Dequantise(level, step);
+    if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
+  }
+}
+
+void Encoder::ChoosePredictedLevels(size_t index) {
+  FapFrame& frame = pending_[index].frame;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!plan_.coded_mask.test(static_cast<size_t>(fap - 1))) continue;
+    const int64_t step = FapStep(fap, options_.fap_quant);
+    const int64_t base = plan_.recon.low[static_cast<size_t>(fap)];
+    const int64_t level = ChoosePredictedLevel(fap, frame.value(fap), base, step, options_.max_error,
+                                               plan_.limits.pred(fap), plan_.level_counts);
+    const int64_t value = base + Dequantise(level, step);
+    if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
+  }
+}
+
+// Error-bounded mode, once a period is planned: the choices are greedy, frame by frame, so for
+// each FAP compare the whole period's code length with the plain quantiser's levels (same
+// frames, the ranges each would get) and keep the plain ones where they cost no more. A FAP's
+// levels touch only its own model, range and reconstruction, so FAPs can be mixed freely.
+void Encoder::KeepPlainLevelsWhereCheaper() {
+  const size_t length = plan_.length;
+  const int q = options_.fap_quant;
+  const FapMask& mask = plan_.coded_mask;
+  std::array<std::vector<int64_t>, kNumFaps + 1> chosen, plain;  // [FAP]: intra level, then P levels
+  PeriodPlan plain_plan = plan_;
+  std::vector<int> candidates;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+    const size_t n = static_cast<size_t>(fap);
+    const int64_t step = FapStep(fap, q);
+    int64_t recon_chosen = 0, recon_plain = 0;
+    bool fits = true;
+    for (size_t i = 0; i < length && fits; ++i) {
+      const bool intra = i == 0;
+      const int64_t c = Quantise(pending_[i].frame.value(fap) - (intra ? 0 : recon_chosen), step);
+      const int64_t p = Quantise(pending_[i].input.value(fap) - (intra ? 0 : recon_plain), step);
+      recon_chosen = (intra ? 0 : recon_chosen) + Dequantise(c, step);
+      recon_plain = (intra ? 0 : recon_plain) + Dequantise(p, step);
+      fits = (intra ? plan_.limits.intra(fap) : plan_.limits.pred(fap)).contains(p) && InInt32Range(recon_plain);
+      chosen[n].push_back(c);
+      plain[n].push_back(p);
+    }
+    if (!fits) continue;
+    plain_plan.intra_level[n] = plain[n][0];
+    plain_plan.pred_min[n] = std::min<int64_t>(0, *std::min_element(plain[n].begin() + 1, plain[n].end()));
+    plain_plan.pred_max[n] = std::max<int64_t>(0, *std::max_element(plain[n].begin() + 1, plain[n].end()));
+    if (plain[n] != chosen[n]) candidates.push_back(fap);
+  }
+  if (candidates.empty()) return;
+  // The ranges the decoder would hold under either choice (§5.4).
+  auto ranges_for = [&](const PeriodPlan& plan) {
+    RangeState r = state_.ranges;
+    r.BeginIntraPlane(q);
+    r.ApplyMinMax(ChooseIntraHeader(plan, mask).minmax, mask, q);
+    return r;
+  };
+  const RangeState chosen_ranges = ranges_for(plan_), plain_ranges = ranges_for(plain_plan);
+  auto code_length = [](const RangeState& r, int fap, const std::vector<int64_t>& levels) {
+    return PeriodCodeLength(r.intra(fap), levels[0], r.pred(fap), std::span(levels).subspan(1));
+  };
+  std::vector<int> use_plain;
+  for (const int fap : candidates)
+    if (code_length(plain_ranges, fap, plain[static_cast<size_t>(fap)]) <=
+        code_length(chosen_ranges, fap, chosen[static_cast<size_t>(fap)]))
+      use_plain.push_back(fap);
+  if (use_plain.empty()) return;
+  std::vector<FapFrame> kept(length);
+  for (size_t i = 0; i < length; ++i) {
+    kept[i] = pending_[i].frame;
+    for (const int fap : use_plain) pending_[i].frame.values[static_cast<size_t>(fap - 1)] = pending_[i].input.value(fap);
+  }
+  // Plan the period again over the mixed values: every FAP fits its own choice's ranges.
+  PeriodPlan greedy = plan_;
+  plan_ = PeriodPlan{};
+  plan_.max_length = length;
+  replanning_ = true;
+  const Status replanned = ExtendPlan(/*flush_all=*/true);
+  replanning_ = false;
+  if (replanned.ok() && plan_.length == length) {
+    plan_.closed = greedy.closed;
+    return;
+  }
+  plan_ = std::move(greedy);  // cannot happen; keep the greedy choice rather than fail
+  for (size_t i = 0; i < length; ++i) pending_[i].frame = kept[i];
 }
 
 IntraFaceHeader Encoder::ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const {
@@ -196,7 +325,6 @@ Status Encoder::EncodePeriod(bool last_of_stream) {
   const size_t length = plan_.length;
   const IntraFaceHeader face = ChooseIntraHeader(plan_, plan_.coded_mask);
   std::vector<SegmentEnd> ends;
-  size_t done = 0;
   for (size_t i = 0; i < length; ++i) {
     const PendingFrame& f = pending_[i];
     const bool intra = i == 0;
@@ -209,52 +337,28 @@ Status Encoder::EncodePeriod(bool last_of_stream) {
     ends.clear();
     FBA_RETURN_IF_ERROR(EncodePlane(f, intra ? &face : nullptr, plane, ends));
     if (guard && PeekWindow(out_.position()) == PeekWindow(out_.position() + plane.position())) {
+      // Such a plane has at most 7 bits, so no skip_frames yet: skip_frames with one chunk of
+      // 0 frames (5 bits, no change of timing) carries it past the window (11 bits or more).
       state_ = std::move(saved);
-      // Re-send this frame as an intra plane of its own (long enough by construction), unless
-      // it cannot be intra-coded; then keep the P plane and say so.
-      pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(i));
-      plan_ = PeriodPlan{};
-      plan_.max_length = 1;
-      const Status fits = ExtendPlan();
-      if (fits.ok() && plan_.length == 1) {
-        ++short_plane_intras_;
-        PendingFrame g = pending_[0];
-        const IntraFaceHeader single_face = ChooseIntraHeader(plan_, plan_.coded_mask);
-        BitWriter intra_plane;
-        ends.clear();
-        FBA_RETURN_IF_ERROR(EncodePlane(g, &single_face, intra_plane, ends));
-        AppendPlane(intra_plane, ends, g, true, /*want_start_code=*/false);
-        pending_.erase(pending_.begin());
-        plan_ = PeriodPlan{};
-        return Status::Ok();
-      }
-      // Fall back: the original P plane.
-      plan_ = PeriodPlan{};
-      ends.clear();
       plane = BitWriter{};
-      FBA_RETURN_IF_ERROR(EncodePlane(pending_[0], nullptr, plane, ends));
-      warnings_.push_back(FrameLabel(pending_[0]) + ": plane of " + std::to_string(plane.position()) +
-                          " bits lies inside one byte window before a start or end code; the reference decoder "
-                          "may skip it");
-      AppendPlane(plane, ends, pending_[0], false, false);
-      pending_.erase(pending_.begin());
-      return Status::Ok();
+      ends.clear();
+      FBA_RETURN_IF_ERROR(EncodePlane(f, nullptr, plane, ends, /*empty_skip=*/true));
+      ++padded_planes_;
     }
     AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes);
-    ++done;
   }
-  pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(done));
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length));
   plan_ = PeriodPlan{};
   return Status::Ok();
 }
 
 Status Encoder::EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
-                            std::vector<SegmentEnd>& ends) {
+                            std::vector<SegmentEnd>& ends, bool empty_skip) {
   const bool intra = face != nullptr;
   PlaneHeader h;
   h.is_intra = intra;
   h.object_mask = kObjectMaskFaps;
-  h.temporal.skip_frames = f.extras.frames_to_skip > 0;
+  h.temporal.skip_frames = f.extras.frames_to_skip > 0 || empty_skip;
   h.temporal.frames_to_skip = f.extras.frames_to_skip;
   const int64_t frame_index = next_frame_index_ + f.extras.frames_to_skip;
   if (intra) {
@@ -290,6 +394,11 @@ bool Encoder::MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const {
   const uint64_t window = PeekWindow(at) - at;  // offset of D's peek inside this plane
   if (plane.position() <= window) return false;  // the window lies past this plane: checked with the next
   const uint64_t known = std::min<uint64_t>(32, plane.position() - window);
+  // What follows a plane puts a 1 within its first 3 bits (a plane starts is_intra, then the
+  // object mask 01; stuffing of 2+ bits is 01..1 or, when aligned, 0x7F) or, after a 1-bit
+  // stuffing, 23 zeros of a start or end code. Every code has its first 1 at bit 23, so the
+  // peek can only match if this plane supplies at least 21 of its bits.
+  if (known < kSafePeekBits) return false;
   uint32_t bits = 0;
   for (uint64_t i = 0; i < known; ++i) bits = (bits << 1) | plane.BitAt(window + i);
   for (const uint32_t code : {kEndCode, kPlaneStartCode, kOldPlaneStartCode})

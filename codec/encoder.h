@@ -11,6 +11,7 @@
 
 #include "codec/bit_io.h"
 #include "codec/coding_state.h"
+#include "codec/level_choice.h"
 #include "codec/plane_data.h"
 #include "codec/syntax.h"
 #include "fba/fap_track.h"
@@ -45,6 +46,11 @@ struct EncoderOptions {
   // symmetric tracks, but a decoder without that copy (or a .fap writer that keeps only the
   // coded mask, like E's) loses those FAPs. Off by default.
   bool mirror_pairs = false;
+  // Error-bounded mode (codec/README.md): when > 0, any level whose reconstruction lies within
+  // this many FAP units of a low-level value may be coded, and the cheapest under the adaptive
+  // model is. Each decoded value stays within max(max_error, floor(QP_i * fap_quant / 2)) of
+  // the input. 0 = the plain quantiser. The stream is standard; any decoder reads it.
+  int max_error = 0;
   std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
 };
 
@@ -84,15 +90,17 @@ class Encoder {
   // Plane start codes added so the next plane's bits cannot pose as a start or end code at
   // D's byte-aligned peek (a guard; never seen in practice).
   int emulation_start_codes() const { return emulation_start_codes_; }
-  // P frames sent as intra planes because a P plane that short would let D's peek skip it.
-  int short_plane_intras() const { return short_plane_intras_; }
+  // Last P planes (before the end code or a start code) given an empty skip_frames field
+  // because a plane that short would let D's peek skip it.
+  int padded_planes() const { return padded_planes_; }
   const EncoderOptions& options() const { return options_; }
 
  private:
   struct PendingFrame {
-    FapFrame frame;
+    FapFrame frame;  // what is coded: the input, or in error-bounded mode the chosen levels' values
     FrameExtras extras;
     int64_t number = 0;
+    FapFrame input;  // as given; every planning of the frame starts from it
   };
   // The open intra period: how many pending frames it holds, whether it is complete, and the
   // level extremes the tight range choice needs (closed-loop, so they match the coding).
@@ -106,16 +114,20 @@ class Encoder {
     std::array<int64_t, kNumFaps + 1> intra_level{};
     std::array<int64_t, kNumFaps + 1> pred_min{};
     std::array<int64_t, kNumFaps + 1> pred_max{};
+    PredictedLevelCounts level_counts;  // error-bounded mode: the P levels chosen so far
   };
   explicit Encoder(const EncoderOptions& options) : options_(options) {}
   Status EncodeBuffered(bool flush_all);
-  Status ExtendPlan();
+  Status ExtendPlan(bool flush_all);
   bool PredictedFrameFits(const FapFrame& frame);
+  void ChooseIntraLevels(size_t index);
+  void ChoosePredictedLevels(size_t index);
+  void KeepPlainLevelsWhereCheaper();
   FapMask CodedMask(const FapFrame& frame) const;
   Status EncodePeriod(bool last_of_stream);
   IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;
   Status EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
-                     std::vector<SegmentEnd>& ends);
+                     std::vector<SegmentEnd>& ends, bool empty_skip = false);
   void AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
                    bool want_start_code);
   bool MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const;
@@ -131,6 +143,7 @@ class Encoder {
   int64_t frames_added_ = 0;
   int64_t next_frame_index_ = 0;  // frame slot of the next plane
   bool finished_ = false;
+  bool replanning_ = false;  // planning values already chosen (error-bounded mode): keep them
   bool first_plane_ = true;
   uint64_t last_plane_start_ = 32;
   bool last_plane_had_start_code_ = false;
@@ -139,7 +152,7 @@ class Encoder {
   std::vector<std::string> warnings_;
   int read_ahead_cases_ = 0;
   int emulation_start_codes_ = 0;
-  int short_plane_intras_ = 0;
+  int padded_planes_ = 0;
 };
 
 struct EncodedStream {

@@ -1,0 +1,95 @@
+#include "codec/level_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "codec/arith.h"
+
+namespace fba::codec {
+namespace {
+
+int64_t FloorDiv(int64_t a, int64_t b) {
+  const int64_t q = a / b;
+  return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
+}
+int64_t CeilDiv(int64_t a, int64_t b) { return -FloorDiv(-a, b); }
+
+LevelInterval Intersect(const LevelInterval& w, const LevelRange& r) {
+  return {std::max<int64_t>(w.lo, r.min), std::min<int64_t>(w.hi, r.max)};
+}
+
+int64_t Magnitude(int64_t v) { return v < 0 ? -v : v; }
+
+}  // namespace
+
+LevelInterval AdmissibleLevels(int64_t x, int64_t base, int64_t step, int64_t max_error) {
+  const int64_t d = x - base;
+  if (step == 0) return {d - max_error, d + max_error};
+  return {CeilDiv(d - max_error, step), FloorDiv(d + max_error, step)};
+}
+
+void PredictedLevelCounts::Count(int fap, int64_t level) {
+  auto& v = counts_[static_cast<size_t>(fap)];
+  auto it = std::lower_bound(v.begin(), v.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
+  if (it != v.end() && it->first == level)
+    ++it->second;
+  else
+    v.insert(it, {level, 1});
+}
+
+uint32_t PredictedLevelCounts::count(int fap, int64_t level) const {
+  const auto& v = counts_[static_cast<size_t>(fap)];
+  auto it = std::lower_bound(v.begin(), v.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
+  return (it != v.end() && it->first == level) ? it->second : 0;
+}
+
+int64_t PredictedLevelCounts::MostFrequent(int fap, const LevelInterval& window, int64_t plain) const {
+  // Unseen levels all have count 0; the best of them is the window's level nearest `plain`.
+  int64_t best = std::clamp(plain, window.lo, window.hi);
+  uint32_t best_count = 0;
+  auto rank = [plain](int64_t l) { return std::tuple(Magnitude(l - plain), Magnitude(l), l); };
+  const auto& v = counts_[static_cast<size_t>(fap)];
+  auto it = std::lower_bound(v.begin(), v.end(), window.lo, [](const auto& e, int64_t l) { return e.first < l; });
+  for (; it != v.end() && it->first <= window.hi; ++it) {
+    if (it->second > best_count || (it->second == best_count && rank(it->first) < rank(best))) {
+      best = it->first;
+      best_count = it->second;
+    }
+  }
+  return best;
+}
+
+int64_t ChooseIntraLevel(int64_t x, int64_t step, int64_t max_error, const LevelRange& range,
+                         std::optional<int64_t> next_value) {
+  const int64_t plain = Quantise(x, step);
+  const LevelInterval window = Intersect(AdmissibleLevels(x, 0, step, max_error), range);
+  if (window.empty()) return plain;
+  const int64_t target = next_value ? Quantise(*next_value, step) : plain;
+  return std::clamp(target, window.lo, window.hi);
+}
+
+int64_t ChoosePredictedLevel(int fap, int64_t x, int64_t base, int64_t step, int64_t max_error,
+                             const LevelRange& range, const PredictedLevelCounts& counts) {
+  const int64_t plain = Quantise(x - base, step);
+  const LevelInterval window = Intersect(AdmissibleLevels(x, base, step, max_error), range);
+  if (window.empty()) return plain;
+  return counts.MostFrequent(fap, window, plain);
+}
+
+double PeriodCodeLength(const LevelRange& intra_range, int64_t intra_level, const LevelRange& pred_range,
+                        std::span<const int64_t> pred_levels) {
+  (void)intra_level;  // every intra level costs the same under the uniform model
+  double bits = std::log2(static_cast<double>(intra_range.size()));
+  if (pred_range.size() <= 1) return bits;  // a one-symbol model codes nothing
+  AcModel model;
+  model.Reset(pred_range.size(), /*adaptive=*/true);
+  for (const int64_t level : pred_levels) {
+    const int symbol = static_cast<int>(level - pred_range.min);
+    bits += std::log2(static_cast<double>(model.total()) / model.frequency(symbol));
+    model.Update(symbol);
+  }
+  return bits;
+}
+
+}  // namespace fba::codec
