@@ -21,8 +21,6 @@ std::string Hex32(uint32_t v) {
 constexpr uint64_t kPeekBits = 8 + 32;
 // How far back from a failing plane a resync looks for a start code it may have run past.
 constexpr uint64_t kResyncBacktrackBytes = 2048;
-// Resync warnings listed one by one; a hostile stream could make millions.
-constexpr int kMaxResyncWarnings = 100;
 
 }  // namespace
 
@@ -61,14 +59,22 @@ void StreamDecoder::Compact() {
   buf_start_byte_ = keep_from;
 }
 
+void StreamDecoder::Warn(std::string message) {
+  // Every plane of a hostile stream can warn (a resync, an old start code, a frame rate of 0):
+  // the first warnings say what is wrong, the others are only counted, so memory does not grow
+  // with the stream.
+  if (warnings_.size() < kMaxKeptWarnings) {
+    warnings_.push_back(std::move(message));
+  } else if (dropped_warnings_++ == 0) {
+    warnings_.push_back(options_.source_name + ": more warnings follow; only the first " +
+                        std::to_string(kMaxKeptWarnings) + " are kept");
+  }
+}
+
 Result<DecodeEvent> StreamDecoder::Fail(Status status, uint64_t plane_start_bit) {
   if (options_.resync && state_ != State::kObjectStart) {
     ++resyncs_;
-    if (resyncs_ <= kMaxResyncWarnings)
-      warnings_.push_back(status.message() + "; resynchronising at the next plane start code");
-    else if (resyncs_ == kMaxResyncWarnings + 1)
-      warnings_.push_back(options_.source_name + ": more than " + std::to_string(kMaxResyncWarnings) +
-                          " resynchronisations; the others are not listed");
+    Warn(status.message() + "; resynchronising at the next plane start code");
     state_ = State::kResync;
     // Search from just after the last plane start code decoded through: a corrupt plane can
     // decode without a detectable error and run past the start codes that followed it. At most
@@ -125,7 +131,7 @@ Result<DecodeEvent> StreamDecoder::DecodeObjectStart() {
                                ", expected fba_object_start_code 0x000001BA (or the old 0x00000101)"),
                 0);
   if (code != kObjectStartCode)
-    warnings_.push_back(options_.source_name + ": old fba_object_start_code " + Hex32(code) + " accepted");
+    Warn(options_.source_name + ": old fba_object_start_code " + Hex32(code) + " accepted");
   pos_ = 32;
   state_ = State::kPlanes;
   return DecodeEvent::kFrame;
@@ -137,7 +143,7 @@ Result<DecodeEvent> StreamDecoder::Resync() {
     const auto hit = FindStartCodePrefix(buf_, static_cast<size_t>(from));
     if (!hit) {
       if (eof_) {
-        warnings_.push_back(options_.source_name + ": no plane start code after the error; stream ends");
+        Warn(options_.source_name + ": no plane start code after the error; stream ends");
         state_ = State::kDone;
         return DecodeEvent::kEndOfStream;
       }
@@ -205,8 +211,7 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
     }
     if (*peek == kEndCode) {
       if (!r.StuffingIsCanonical())
-        warnings_.push_back(ErrorAt(StatusCode::kOk, ctx, pos_, "stuffing before the end code is not '0' + '1's")
-                                .message());
+        Warn(ErrorAt(StatusCode::kOk, ctx, pos_, "stuffing before the end code is not '0' + '1's").message());
       r.SkipToByteBoundaryD();
       r.ReadBits(32);
       pos_ = r.position();
@@ -277,7 +282,7 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
   need_bits_ = 0;
   skip_progress_ = {};
   at_start_code_ = false;
-  if (!old_code_warning.empty()) warnings_.push_back(old_code_warning);
+  if (!old_code_warning.empty()) Warn(old_code_warning);
 
   // From here on the state changes; any failure is final for this plane.
   PlaneInfo info;
@@ -322,8 +327,7 @@ void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
       }
       saw_frame_rate_ = true;
     } else {
-      warnings_.push_back(options_.source_name + ": plane " + std::to_string(info.plane) +
-                          ": frame rate 0 ignored");
+      Warn(options_.source_name + ": plane " + std::to_string(info.plane) + ": frame rate 0 ignored");
     }
   }
   if (h.is_intra && h.temporal.has_time_code) {

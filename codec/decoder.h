@@ -25,6 +25,10 @@ struct DecoderOptions {
   ArithCoder::Rewind rewind = ArithCoder::Rewind::kRecommended;  // §6.5 rule (kReferenceD = D)
 };
 
+// Warnings a decoder keeps; later ones are counted (dropped_warnings()) and one more line says
+// that they were left out. Memory must not grow with a hostile stream.
+inline constexpr size_t kMaxKeptWarnings = 200;
+
 // D's default frame rate when a stream sends none (§1.2).
 inline constexpr double kDefaultStreamFrameRate = 30.0;
 
@@ -76,7 +80,8 @@ class StreamDecoder {
   bool stream_has_frame_rate() const { return saw_frame_rate_; }
   uint64_t bit_position() const { return pos_; }
   size_t buffered_bytes() const { return buf_.size(); }
-  int resync_count() const { return resyncs_; }
+  int64_t resync_count() const { return resyncs_; }
+  int64_t dropped_warnings() const { return dropped_warnings_; }
   bool end_code_seen() const { return end_code_seen_; }
 
  private:
@@ -85,6 +90,7 @@ class StreamDecoder {
   Result<DecodeEvent> DecodePlane(DecodedFrame& out);
   Result<DecodeEvent> Resync();
   Result<DecodeEvent> Fail(Status status, uint64_t plane_start_bit);
+  void Warn(std::string message);
   BitReader Reader() const;
   void Compact();
   void ApplyTiming(const PlaneHeader& h, PlaneInfo& info);
@@ -104,10 +110,11 @@ class StreamDecoder {
   uint64_t resync_from_byte_ = 0;
   uint64_t next_untried_byte_ = 0;  // resync never resumes at a start code before this byte
   uint64_t last_code_byte_ = 0;     // byte offset of the last plane start code decoded through
-  int resyncs_ = 0;
+  int64_t resyncs_ = 0;
   bool end_code_seen_ = false;
   int64_t planes_ = 0;
   std::vector<std::string> warnings_;
+  int64_t dropped_warnings_ = 0;
 
   CodingState state_coding_;
   FapFrame output_;  // D's output values, kept across planes
