@@ -375,6 +375,25 @@ inline std::vector<Vector> BuildVectors() {
     std::vector<uint8_t> b(good.begin(), good.end() - 4);
     add("fail_no_end_code.fba", "end code missing", b, true);
   }
+  {
+    // Three zero bytes inside an arithmetic-coded segment: 23+ zeros where the encoder always
+    // stuffs a 1 (the first plane from the 6th on where they give the de-stuffing error).
+    const codec::DecodeResult ref = codec::DecodeStream(good);
+    std::vector<uint8_t> b;
+    for (size_t p = 5; p < ref.frames.size(); ++p) {
+      const codec::PlaneInfo& info = ref.frames[p].plane;
+      b = good;
+      const uint64_t at = (info.bit_offset + info.bits * 2 / 3) / 8;
+      for (uint64_t k = 0; k < 3; ++k) b[at + k] = 0;
+      if (codec::DecodeStream(b).error.message().find("start-code emulation") != std::string::npos) break;
+    }
+    add("fail_stuffing.fba", "23 zeros inside arithmetic-coded data (stuffing bit 0)", b, true);
+  }
+  {
+    std::vector<uint8_t> b = good;
+    FlipBit(b, 34);  // fba_object_mask 01 -> 00
+    add("fail_object_mask_0.fba", "fba_object_mask 0: neither FAPs nor BAPs", b, true);
+  }
   return out;
 }
 
