@@ -240,6 +240,19 @@ int64_t QuantiserBound(const FapTrack& track, int fap_quant) {
   return bound;
 }
 
+namespace {
+
+Result<Coded> EncodeWith(codec::EncoderOptions options, const FapTrack& track, const std::string& name) {
+  options.source_name = name;
+  FBA_ASSIGN_OR_RETURN(codec::EncodedStream stream, codec::EncodeTrack(track, options));
+  Coded c;
+  c.bits = static_cast<uint64_t>(stream.bytes.size()) * 8;
+  c.bytes = std::move(stream.bytes);
+  return c;
+}
+
+}  // namespace
+
 BenchSetting CodecSetting(std::string name, std::string series, const codec::EncoderOptions& options, bool baseline) {
   BenchSetting s;
   s.name = std::move(name);
@@ -247,15 +260,7 @@ BenchSetting CodecSetting(std::string name, std::string series, const codec::Enc
   s.baseline = baseline;
   s.quant = options.fap_quant;
   s.intra_period = options.intra_period;
-  s.encode = [options](const FapTrack& track, const std::string& name) -> Result<Coded> {
-    codec::EncoderOptions o = options;
-    o.source_name = name;
-    FBA_ASSIGN_OR_RETURN(codec::EncodedStream stream, codec::EncodeTrack(track, o));
-    Coded c;
-    c.bits = static_cast<uint64_t>(stream.bytes.size()) * 8;
-    c.bytes = std::move(stream.bytes);
-    return c;
-  };
+  s.encode = [options](const FapTrack& track, const std::string& name) { return EncodeWith(options, track, name); };
   s.decode = [](const Coded& coded) -> Result<FapTrack> {
     codec::DecoderOptions o;
     o.source_name = "stream";
@@ -263,6 +268,17 @@ BenchSetting CodecSetting(std::string name, std::string series, const codec::Enc
     codec::DecodeResult r = codec::DecodeStream(coded.bytes, o);
     if (!r.error.ok()) return r.error;
     return std::move(r.track);
+  };
+  return s;
+}
+
+BenchSetting ErrorBoundedSetting(std::string name, std::string series, const codec::EncoderOptions& options) {
+  BenchSetting s = CodecSetting(std::move(name), std::move(series), options);
+  s.error_bounded = true;
+  s.encode = [options](const FapTrack& track, const std::string& name) {
+    codec::EncoderOptions o = options;
+    o.max_error = static_cast<int>(QuantiserBound(track, o.fap_quant));
+    return EncodeWith(o, track, name);
   };
   return s;
 }
@@ -341,6 +357,16 @@ std::vector<BenchSetting> DefaultSettings(const std::vector<int>& quants, const 
       o.ranges = codec::RangeChoice::kTight;
       settings.push_back(CodecSetting("q" + std::to_string(q) + " i" + std::to_string(period),
                                       "codec i" + std::to_string(period), o));
+    }
+  if (!intra_periods.empty())
+    for (int q : quants) {
+      if (q == 0) continue;  // its bound is 0: the plain lossless stream
+      codec::EncoderOptions o;
+      o.fap_quant = q;
+      o.intra_period = intra_periods.front();
+      o.ranges = codec::RangeChoice::kTight;
+      const std::string period = "i" + std::to_string(o.intra_period);
+      settings.push_back(ErrorBoundedSetting("eb q" + std::to_string(q) + " " + period, "error-bounded " + period, o));
     }
   for (int q : quants) {
     codec::EncoderOptions o;

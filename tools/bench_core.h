@@ -33,6 +33,7 @@ struct BenchSetting {
   std::string name;    // unique, e.g. "q4 i25"; the key of the committed size CSV
   std::string series;  // the curve it belongs to, e.g. "codec i25", "naive i25", "zlib9 text"
   bool baseline = false;
+  bool error_bounded = false;  // the encoder's --max-error mode (drawn dotted beside its plain series)
   int quant = -1;         // -1: not a quantiser setting
   int intra_period = 0;   // 0: not applicable
   bool timed = true;      // measure encode/decode speed (false for size-only definitions)
@@ -52,6 +53,11 @@ int64_t QuantiserBound(const FapTrack& track, int fap_quant);
 BenchSetting CodecSetting(std::string name, std::string series, const codec::EncoderOptions& options,
                           bool baseline = false);
 
+// The codec in error-bounded mode (EncoderOptions::max_error) at the plain quantiser's own
+// bound on each input, max_error = QuantiserBound(track, options.fap_quant): its rows promise
+// the same maximum error as CodecSetting with the same options, and spend that freedom on bits.
+BenchSetting ErrorBoundedSetting(std::string name, std::string series, const codec::EncoderOptions& options);
+
 // Baselines (definitions in tools/BENCH.md):
 //   raw16      - 68 mask bits per frame + 16 bits per masked low-level FAP, 16 per masked
 //                viseme (FAP 1) and 32 per masked expression (FAP 2); n/a for values beyond int16.
@@ -65,8 +71,9 @@ BenchSetting Raw16Setting();
 BenchSetting FapTextSetting();
 BenchSetting ZlibTextSetting();
 
-// The default sweep: the codec at every quant x intra period (RangeChoice::kTight), the naive
-// stream (RangeChoice::kFull, intra 25) at every quant, then the three baselines.
+// The default sweep: the codec at every quant x intra period (RangeChoice::kTight), the
+// error-bounded codec at every quant > 0 and the first intra period, the naive stream
+// (RangeChoice::kFull, intra 25) at every quant, then the three baselines.
 std::vector<BenchSetting> DefaultSettings(const std::vector<int>& quants, const std::vector<int>& intra_periods);
 
 inline const std::vector<int> kDefaultQuants = {0, 1, 2, 4, 8, 16, 31};

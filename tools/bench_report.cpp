@@ -33,6 +33,15 @@ struct TableLine {
   bool blank = false;
 };
 
+// Line styles of the codec series after the first (solid) one: error-bounded series dotted,
+// others dashed.
+struct LineStyle {
+  const char* name;
+  const char* pattern;  // SVG stroke-dasharray
+};
+constexpr LineStyle kDashed = {"dashed", "5,3"};
+constexpr LineStyle kDotted = {"dotted", "1.5,2.5"};
+
 const std::vector<std::string> kTableHeader = {"input",   "setting", "bytes",   "bits/fr", "kbit/s",
                                                "x zlib9", "fap max", "fap rms", "fap dB",  "psnr dB",
                                                "ssim",    "enc f/s", "dec f/s"};
@@ -131,13 +140,22 @@ std::string SizesCsv(const BenchResult& result, const std::vector<BenchSetting>&
 
 std::string RatePlotSvg(const BenchResult& result, const std::vector<BenchSetting>& settings) {
   // Inputs in order of appearance; the first non-baseline series is drawn solid (in the legend),
-  // further codec series dashed in the same colour.
+  // further codec series in the same colour, dashed, or dotted for error-bounded ones.
   std::vector<std::string> inputs, codec_series, baseline_series;
+  std::vector<std::string> error_bounded_series;
   auto add_unique = [](std::vector<std::string>& v, const std::string& s) {
     if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
   };
   for (const BenchRow& r : result.rows) add_unique(inputs, r.input);
-  for (const BenchSetting& s : settings) add_unique(s.baseline ? baseline_series : codec_series, s.series);
+  for (const BenchSetting& s : settings) {
+    add_unique(s.baseline ? baseline_series : codec_series, s.series);
+    if (s.error_bounded) add_unique(error_bounded_series, s.series);
+  }
+  auto style = [&](const std::string& series) {
+    const bool dotted =
+        std::find(error_bounded_series.begin(), error_bounded_series.end(), series) != error_bounded_series.end();
+    return dotted ? kDotted : kDashed;
+  };
   const bool have_render = std::any_of(result.rows.begin(), result.rows.end(),
                                        [](const BenchRow& r) { return r.psnr.has_value(); });
 
@@ -182,13 +200,15 @@ std::string RatePlotSvg(const BenchResult& result, const std::vector<BenchSettin
         PlotSeries s = make_series(psnr_panel ? it->second.psnr : it->second.rms, inputs[i]);
         s.color = static_cast<int>(i);
         s.dashed = k > 0;
+        if (k > 0) s.dash = style(codec_series[k]).pattern;
         s.in_legend = k == 0;
         p.series.push_back(std::move(s));
       }
     for (size_t k = 1; k < codec_series.size(); ++k) {  // explain the dashed curves
       PlotSeries s;
-      s.label = "dashed: " + codec_series[k];
+      s.label = std::string(style(codec_series[k]).name) + ": " + codec_series[k];
       s.dashed = true;
+      s.dash = style(codec_series[k]).pattern;
       s.css_color = "#555";
       p.series.push_back(std::move(s));
     }

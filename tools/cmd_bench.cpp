@@ -80,7 +80,8 @@ void RunBench(const BenchArgs& args) {
         "\nbits/fr: bits per frame; x zlib9: zlib-9 .fap text bytes / these bytes; fap max/rms: FAP units;\n"
         "fap dB: 20 log10(%g / rms); psnr/ssim: luma of %dx%d renders against the render of the input%s;\n"
         "f/s: frames per CPU-second, one thread, whole-track encode / decode. raw16: 68 mask bits + 16 bits\n"
-        "per masked FAP per frame (32 for FAP 2); naive: range code 31 everywhere, intra every %d frames.\n",
+        "per masked FAP per frame (32 for FAP 2); naive: range code 31 everywhere, intra every %d frames;\n"
+        "eb: error-bounded mode (--max-error) at the plain quantiser's maximum error on that input.\n",
         bench::kFapPsnrPeak, options.width, options.height, options.render ? "" : " (not rendered: --no-render)",
         bench::kNaiveIntraPeriod);
     std::printf("%zu inputs x %zu settings in %.1f s\n", loaded.inputs.size(), settings.size(), seconds);

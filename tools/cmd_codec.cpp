@@ -1,7 +1,7 @@
 // fba encode / fba decode, and the .fba part of fba info.
 //
-//   fba encode IN.fap -o OUT.fba [--quant Q] [--intra-period N] [--start-codes] [--ranges R]
-//                                [--mirror-pairs]
+//   fba encode IN.fap -o OUT.fba [--quant Q] [--max-error E] [--intra-period N] [--start-codes]
+//                                [--ranges R] [--mirror-pairs]
 //   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
@@ -85,6 +85,7 @@ struct EncodeArgs {
   std::string input;
   std::string output;
   int quant = 1;
+  int max_error = 0;
   int intra_period = 1000;
   bool start_codes = false;
   bool mirror_pairs = false;
@@ -100,6 +101,7 @@ void RunEncode(const EncodeArgs& a) {
 
   codec::EncoderOptions opt;
   opt.fap_quant = a.quant;
+  opt.max_error = a.max_error;
   opt.intra_period = a.intra_period;
   opt.plane_start_codes = a.start_codes;
   opt.mirror_pairs = a.mirror_pairs;
@@ -194,6 +196,10 @@ void AddCodecCommands(CLI::App& app) {
   enc->add_option("-o,--output", enc_args->output, "output .fba file ('-' for standard output)")->required();
   enc->add_option("--quant", enc_args->quant, "fap_quant 0..31 (0 = lossless; default 1)")
       ->check(CLI::Range(0, 31));
+  enc->add_option("--max-error", enc_args->max_error,
+                  "error-bounded mode: per value, code the cheapest level within E FAP units (0 = off); each "
+                  "value stays within max(E, floor(QP * quant / 2)) of the input (codec/README.md)")
+      ->check(CLI::Range(0, codec::kMaxErrorBound));
   enc->add_option("--intra-period", enc_args->intra_period,
                   "at most N frames per intra period (default 1000); mask changes also start one")
       ->check(CLI::Range(1, 1 << 30));

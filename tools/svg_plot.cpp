@@ -165,7 +165,7 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
     }
     if (!s.markers_only && !points.empty())
       svg << "<polyline fill='none' stroke='" << colour << "' stroke-width='1.6'"
-          << (s.dashed ? " stroke-dasharray='5,3'" : "") << " points='" << points << "'/>\n";
+          << (s.dashed ? " stroke-dasharray='" + s.dash + "'" : std::string()) << " points='" << points << "'/>\n";
     if (!s.in_legend) continue;
     const double ly = kTop + 8 + 16 * static_cast<double>(legend_row++);
     const double lx = ox + kLeft + pw + 12;
@@ -174,7 +174,7 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
           << "'/>\n";
     else
       svg << "<line x1='" << Num(lx) << "' y1='" << Num(ly) << "' x2='" << Num(lx + 20) << "' y2='" << Num(ly)
-          << "' stroke='" << colour << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='5,3'" : "")
+          << "' stroke='" << colour << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='" + s.dash + "'" : std::string())
           << "/>\n";
     svg << "<text x='" << Num(lx + 25) << "' y='" << Num(ly + 4) << "' font-size='11'>" << Escape(s.label)
         << "</text>\n";

@@ -11,6 +11,7 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;  // same length; points are drawn in the given order
   bool dashed = false;       // e.g. an error-bounded variant beside the plain curve
+  std::string dash = "5,3";  // its SVG stroke-dasharray, so several variants can be told apart
   bool markers_only = false; // baselines: single points, no line
   int color = -1;            // palette index; -1: the series' position in the panel
   std::string css_color;     // overrides the palette when set, e.g. "#555"

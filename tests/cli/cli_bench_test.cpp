@@ -60,8 +60,8 @@ TEST_F(CliBench, CsvHasTheColumnsAndPlausibleFacts) {
   auto table = testing::ParseCsv(Slurp(csv));
   ASSERT_TRUE(table.has_value());
   EXPECT_EQ(table->header, kFullColumns);
-  // 2 inputs x (4 codec + 4 naive + raw16 + text + zlib9 text).
-  ASSERT_EQ(table->rows.size(), 2u * 11u);
+  // 2 inputs x (4 codec + 3 error-bounded (quant > 0) + 4 naive + raw16 + text + zlib9 text).
+  ASSERT_EQ(table->rows.size(), 2u * 14u);
 
   std::map<std::string, std::vector<std::pair<int, double>>> bits_by_curve;  // input|series -> (quant, bits)
   for (const auto& row : table->rows) {
@@ -95,7 +95,7 @@ TEST_F(CliBench, CsvHasTheColumnsAndPlausibleFacts) {
   }
   // Checked on these inputs: at a fixed intra period a coarser quantiser never costs bits
   // (tools/BENCH.md notes where the step from quant 0 to 1 does not hold on the demo track).
-  ASSERT_EQ(bits_by_curve.size(), 4u);  // 2 inputs x {codec i25, naive i25}
+  ASSERT_EQ(bits_by_curve.size(), 6u);  // 2 inputs x {codec i25, error-bounded i25, naive i25}
   for (auto& [curve, points] : bits_by_curve) {
     std::sort(points.begin(), points.end());
     for (size_t i = 1; i < points.size(); ++i)
@@ -112,8 +112,9 @@ TEST_F(CliBench, CsvHasTheColumnsAndPlausibleFacts) {
   EXPECT_NE(plot.find("PSNR of the render, dB"), std::string::npos);
   EXPECT_NE(plot.find("RMS error, FAP units"), std::string::npos);
   EXPECT_NE(plot.find("baseline: zlib9 text"), std::string::npos);
-  // One curve per input in each of the two panels (the baselines are markers).
-  EXPECT_EQ(Occurrences(plot, "<polyline"), 2u * 2u);
+  // One curve per input and codec series (plain, error-bounded) in each of the two panels (the
+  // baselines are markers).
+  EXPECT_EQ(Occurrences(plot, "<polyline"), 2u * 2u * 2u);
   EXPECT_NE(plot.find(">joy.fap</text>"), std::string::npos);
   EXPECT_NE(plot.find(">sadness.fap</text>"), std::string::npos);
 }
@@ -127,8 +128,8 @@ TEST_F(CliBench, SizeCsvIsDeterministicAndHoldsOnlySizes) {
   auto table = testing::ParseCsv(text);
   ASSERT_TRUE(table.has_value());
   EXPECT_EQ(table->header, (std::vector<std::string>{"input", "setting", "frames", "bits", "bits_per_frame"}));
-  // 2 inputs x (2 quants x 2 intra periods + 2 naive + 3 baselines).
-  EXPECT_EQ(table->rows.size(), 2u * 9u);
+  // 2 inputs x (2 quants x 2 intra periods + 2 error-bounded + 2 naive + 3 baselines).
+  EXPECT_EQ(table->rows.size(), 2u * 11u);
 }
 
 TEST_F(CliBench, NoRenderDrawsOnlyTheFapPanel) {
@@ -141,7 +142,7 @@ TEST_F(CliBench, NoRenderDrawsOnlyTheFapPanel) {
   for (const auto& row : table->rows) EXPECT_TRUE(row.at("psnr_db").empty() && row.at("ssim").empty());
   const std::string plot = Slurp(svg);
   EXPECT_EQ(plot.find("PSNR of the render"), std::string::npos);
-  EXPECT_EQ(Occurrences(plot, "<polyline"), 2u);
+  EXPECT_EQ(Occurrences(plot, "<polyline"), 2u * 2u);  // 2 inputs x {codec i1000, error-bounded i1000}
 }
 
 TEST_F(CliBench, CsvToStandardOutputReplacesTheTable) {
@@ -150,7 +151,7 @@ TEST_F(CliBench, CsvToStandardOutputReplacesTheTable) {
   auto table = testing::ParseCsv(r.out);
   ASSERT_TRUE(table.has_value()) << r.out;
   EXPECT_EQ(table->header, kFullColumns);
-  EXPECT_EQ(table->rows.size(), 2u * 5u);
+  EXPECT_EQ(table->rows.size(), 2u * 6u);  // q4 i25, eb q4 i25, naive q4, 3 baselines
 }
 
 TEST(CliBenchInputs, ValuesTooLargeGiveNaRowsNotACrash) {
@@ -178,7 +179,7 @@ TEST(CliBenchInputs, ValuesTooLargeGiveNaRowsNotACrash) {
       EXPECT_NE(row.at("note").find("big.fap: frame 1: FAP 3"), std::string::npos) << row.at("note");
     }
   }
-  EXPECT_EQ(na, 2 + 2 + 1);  // q0/q31 codec, q0/q31 naive, raw16
+  EXPECT_EQ(na, 2 + 1 + 2 + 1);  // q0/q31 codec, eb q31, q0/q31 naive, raw16
   EXPECT_NE(r.out.find("n/a: "), std::string::npos) << r.out;
 }
 
@@ -192,7 +193,7 @@ TEST(CliBenchInputs, FolderInputReadsEveryFapBelowIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto table = testing::ParseCsv(r.out);
   ASSERT_TRUE(table.has_value()) << r.out;
-  ASSERT_EQ(table->rows.size(), 2u * 5u);
+  ASSERT_EQ(table->rows.size(), 2u * 6u);
   EXPECT_EQ(table->rows.front().at("input"), "b.fap");
   EXPECT_EQ(table->rows.back().at("input"), "sub/a.fap");
 }
