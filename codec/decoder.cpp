@@ -22,6 +22,26 @@ constexpr uint64_t kPeekBits = 8 + 32;
 // How far back from a failing plane a resync looks for a start code it may have run past.
 constexpr uint64_t kResyncBacktrackBytes = 2048;
 
+// The viseme and expression numbers a P plane accumulates (previous + coded difference) must
+// stay valid numbers: no encoder can code any other, so a stream that leaves them is corrupt.
+std::optional<std::string> SelectOutOfRange(const CodingState& st) {
+  for (const int k : {kVisemeSelect1, kVisemeSelect2, kExpressionSelect1, kExpressionSelect2}) {
+    const bool viseme = k <= kVisemeBlend;
+    if (!st.mask.test(viseme ? 0 : 1)) continue;
+    const int count = viseme ? kNumVisemes : kNumExpressions;
+    const int value = st.recon.high[static_cast<size_t>(k)];
+    if (value < 0 || value >= count)
+      return std::string(HighLevelName(k)) + " = " + std::to_string(value) + " is outside 0.." +
+             std::to_string(count - 1);
+  }
+  return std::nullopt;
+}
+
+// Blend and intensities are output within 0..63. The reconstruction itself may lie just
+// beyond (63 at fap_quant 2 is level 32, reconstructed 64) and stays so in the predictor, which
+// must match the encoder's closed loop; a .fap reader refuses anything outside 0..63.
+int OutputWeight(int reconstructed) { return std::clamp(reconstructed, 0, kMaxHighLevelWeight); }
+
 }  // namespace
 
 FapFrame FrameForOutput(const DecodedFrame& decoded) {
@@ -302,6 +322,8 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
     return Fail(std::move(st), plane_start);
   if (Status st = SymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
     return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+  if (const auto bad = SelectOutOfRange(state_coding_))
+    return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start, *bad), plane_start);
 
   pos_ = r.position();
   info.bits = pos_ - plane_start;
@@ -355,11 +377,11 @@ void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) 
     }
   }
   if (st.mask.test(0))
-    output_.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2], st.recon.high[kVisemeBlend],
-                      symbols.flags.viseme_def};
+    output_.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
+                      OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
   if (st.mask.test(1))
-    output_.expression = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
-                          st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
+    output_.expression = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
+                          st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
                           symbols.flags.init_face, symbols.flags.expression_def};
   output_.mask = st.mask;
   output_.frame_number = out.plane.frame_index;

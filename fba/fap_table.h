@@ -75,6 +75,8 @@ std::span<const std::array<int, 2>> LeftRightFapPairs();
 // Viseme and expression numbering (§4).
 inline constexpr int kNumVisemes = 15;     // 0..14
 inline constexpr int kNumExpressions = 7;  // 0..6
+// viseme_blend and expression_intensity1/2 range over 0..kMaxHighLevelWeight (§4.1, §4.2).
+inline constexpr int kMaxHighLevelWeight = 63;
 std::string_view VisemeName(int viseme);          // "none", "p_b_m", ...
 std::string_view ExpressionName(int expression);  // "neutral", "joy", ...
 std::optional<int> ExpressionByName(std::string_view name);

@@ -14,6 +14,7 @@
 #include "codec/encoder.h"
 #include "codec_test_util.h"
 #include "conformance/vector_defs.h"
+#include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "robustness_util.h"
 
@@ -293,6 +294,73 @@ TEST(HostileStream, WarningsDoNotGrowWithTheStream) {
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings.back().find("more warnings"), std::string::npos) << r.warnings.back();
   ExpectStreamedEqualsWhole(bytes, Named("w.fba"), {4096});
+}
+
+// ---- high-level values ----------------------------------------------------------------------
+
+TEST(HostileStream, VisemeNumberDriftingOutOfRangeIsAnError) {
+  // An intra plane with viseme_select1 = 14, then a P plane whose difference adds 14 more:
+  // 28 is no viseme (no encoder can code it), so the plane is corrupt.
+  conformance::RawStream s;
+  s.Header(conformance::IntraHeader(1, testing::MaskOf({1})));
+  AcModel select = conformance::Uniform(kNumVisemes), blend = conformance::Uniform(64);
+  s.Segment({{&select, 14}, {&select, 3}, {&blend, 10}});
+  s.bits().PutBits(0, 1);  // viseme_def
+  s.Segment({});            // the (empty) low-level segment
+  PlaneHeader p;            // P plane, FAPs only, no skip
+  s.Header(p);
+  AcModel select_diff, blend_diff;
+  select_diff.Reset(2 * kNumVisemes - 1, true);
+  blend_diff.Reset(2 * 63 + 1, true);
+  s.Segment({{&select_diff, 28}, {&select_diff, 14}, {&blend_diff, 63}});
+  s.bits().PutBits(0, 1);
+  s.Segment({});
+  const std::vector<uint8_t> bytes = s.Finish();
+  const DecodeResult r = DecodeStream(bytes, Named("v.fba"));
+  ASSERT_EQ(r.frames.size(), 1u);
+  EXPECT_EQ(r.frames[0].frame.viseme.select1, 14);
+  EXPECT_EQ(r.error.message(), "v.fba: bit " + std::to_string(r.frames[0].plane.bit_offset + r.frames[0].plane.bits) +
+                                   " (plane 1): viseme_select1 = 28 is outside 0..14");
+}
+
+TEST(HostileStream, QuantisedBlendAndIntensitiesAreOutputWithinTheirRange) {
+  // At fap_quant 2, 63 is level 32 and comes back as 64 (at 5: 65). The decoder keeps that in
+  // its predictor (the encoder does) but outputs 63, so the decoded track is a valid .fap.
+  FapTrack t;
+  t.fps = 25;
+  for (int i = 0; i < 12; ++i) {
+    FapFrame f;
+    f.frame_number = i;
+    f.mask.set(0);
+    f.mask.set(1);
+    f.set(3, 10 * i);
+    const int w = i % 3 == 0 ? 0 : 63;
+    f.viseme = {i % kNumVisemes, 2, w, 0};
+    f.expression = {i % kNumExpressions, w, 1, 63 - w, 0, 0};
+    t.frames.push_back(f);
+  }
+  for (const int q : {2, 5, 9, 31}) {
+    SCOPED_TRACE(q);
+    auto enc = EncodeTrack(t, {.fap_quant = q, .intra_period = 4});
+    ASSERT_TRUE(enc.ok()) << enc.status().message();
+    const DecodeResult r = DecodeStream(enc->bytes);
+    ASSERT_TRUE(r.error.ok()) << r.error.message();
+    ASSERT_EQ(r.track.frames.size(), t.frames.size());
+    for (size_t i = 0; i < t.frames.size(); ++i) {
+      const FapFrame& f = r.track.frames[i];
+      for (const int w : {f.viseme.blend, f.expression.intensity1, f.expression.intensity2}) {
+        EXPECT_GE(w, 0) << i;
+        EXPECT_LE(w, kMaxHighLevelWeight) << i;
+      }
+      EXPECT_EQ(f.viseme.select1, t.frames[i].viseme.select1) << i;
+      EXPECT_EQ(f.expression.select1, t.frames[i].expression.select1) << i;
+    }
+    if (q != 31) {
+      EXPECT_EQ(r.track.frames[1].viseme.blend, 63);  // 64 or 65 before the clamp (31: 62)
+    }
+    auto reread = ReadFapText(WriteFapText(r.track));
+    EXPECT_TRUE(reread.ok()) << reread.status().message();
+  }
 }
 
 // Byte offsets of the byte-aligned 00 00 01 prefixes in `bytes`.
