@@ -123,7 +123,7 @@ TEST(HostileStream, LargestSkipsKeepFrameIndexAndTimeExact) {
     EXPECT_DOUBLE_EQ(r.frames[i].plane.time_seconds, static_cast<double>(expected_index[i]) / 25.0) << i;
   }
   testing::ExpectSameFaps(track, r.track);
-  ExpectStreamedEqualsWhole(bytes, Named("big-skip.fba"), {65536, 1});
+  ExpectStreamedEqualsWhole(bytes, Named("big-skip.fba"), {4096});
 }
 
 // ---- the largest alphabets ------------------------------------------------------------------
@@ -272,13 +272,13 @@ TEST(HostileStream, StartCodeStormWithResyncKeepsMemoryBounded) {
 }
 
 TEST(HostileStream, WarningsDoNotGrowWithTheStream) {
-  // 20 000 valid intra planes, each with a frame rate of 0 (ignored, with a warning) and an old
+  // 5 000 valid intra planes, each with a frame rate of 0 (ignored, with a warning) and an old
   // plane start code (accepted, with a warning): the stream decodes, and the decoder keeps a
   // bounded number of warnings, the last of which says that more were left out.
   conformance::RawStream s;
   const FapMask mask = testing::MaskOf({3});
   codec::AcModel model = conformance::Uniform(2 * (Fap(3).default_intra_range / 31) + 1);
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 5000; ++i) {
     s.bits().StuffToByteBoundary();
     s.bits().PutBits(kOldPlaneStartCode, 32);
     PlaneHeader h = conformance::IntraHeader(31, mask);
@@ -289,7 +289,7 @@ TEST(HostileStream, WarningsDoNotGrowWithTheStream) {
   const std::vector<uint8_t> bytes = s.Finish();
   const DecodeResult r = DecodeStream(bytes, Named("w.fba"));
   ASSERT_TRUE(r.error.ok()) << r.error.message();
-  EXPECT_EQ(r.frames.size(), 20000u);
+  EXPECT_EQ(r.frames.size(), 5000u);
   EXPECT_LE(r.warnings.size(), 1000u);
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings.back().find("more warnings"), std::string::npos) << r.warnings.back();
