@@ -253,8 +253,12 @@ void Encoder::KeepPlainLevelsWhereCheaper() {
     }
     if (!fits) continue;
     plain_plan.intra_level[n] = plain[n][0];
-    plain_plan.pred_min[n] = std::min<int64_t>(0, *std::min_element(plain[n].begin() + 1, plain[n].end()));
-    plain_plan.pred_max[n] = std::max<int64_t>(0, *std::max_element(plain[n].begin() + 1, plain[n].end()));
+    plain_plan.pred_min[n] = 0;  // a one-frame period has no P levels
+    plain_plan.pred_max[n] = 0;
+    for (size_t i = 1; i < length; ++i) {
+      plain_plan.pred_min[n] = std::min(plain_plan.pred_min[n], plain[n][i]);
+      plain_plan.pred_max[n] = std::max(plain_plan.pred_max[n], plain[n][i]);
+    }
     if (plain[n] != chosen[n]) candidates.push_back(fap);
   }
   if (candidates.empty()) return;

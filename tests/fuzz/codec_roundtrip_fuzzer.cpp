@@ -1,7 +1,8 @@
 // Fuzz target: a random track and random encoder options from the input bytes, encoded and
 // decoded. The encoder either refuses with a message or produces a stream that decodes to the
-// same masks, every low-level value within the quantiser bound floor(QP * Q / 2), and the
-// same bytes when encoded a second time.
+// same masks, every low-level value within the quantiser bound floor(QP * Q / 2) (or the
+// error-bounded mode's max(E, that bound)), and the same bytes when encoded a second time.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 
@@ -34,6 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.intra_period = 1 + static_cast<int>(in.Next(40));
   options.plane_start_codes = in.Next(2) != 0;
   options.ranges = in.Next(4) == 0 ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
+  options.max_error = in.Next(4) == 0 ? static_cast<int>(in.Next(256)) : 0;
 
   fba::FapTrack track;
   track.fps = 25;
@@ -68,7 +70,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (got.mask != want.mask) std::abort();
     for (int n = fba::kFirstLowLevelFap; n <= fba::kNumFaps; ++n) {
       if (!want.has(n)) continue;
-      const int64_t bound = static_cast<int64_t>(fba::Fap(n).qp) * options.fap_quant / 2;
+      const int64_t bound = std::max<int64_t>(
+          options.max_error, static_cast<int64_t>(fba::Fap(n).qp) * options.fap_quant / 2);
       const int64_t err = static_cast<int64_t>(got.value(n)) - want.value(n);
       if (err > bound || -err > bound) std::abort();
     }
