@@ -83,7 +83,7 @@ Status Encoder::EncodeBuffered(bool flush_all) {
     // plane of the stream gets special care), or when flushing.
     const bool known_follow = pending_.size() > plan_.length;
     if (!flush_all && !(plan_.closed && known_follow)) return Status::Ok();
-    if (options_.max_error > 0) KeepPlainLevelsWhereCheaper();
+    if (choosing_levels()) KeepCheapestLevelsPerFap();
     FBA_RETURN_IF_ERROR(EncodePeriod(/*last_of_stream=*/!known_follow));
   }
 }
@@ -92,7 +92,7 @@ Status Encoder::ExtendPlan(bool flush_all) {
   const int q = options_.fap_quant;
   while (plan_.length < pending_.size() && !plan_.closed) {
     PendingFrame& f = pending_[plan_.length];
-    const bool choose = options_.max_error > 0 && !replanning_;
+    const bool choose = choosing_levels() && !replanning_;
     if (choose) f.frame = f.input;  // a frame planned again (a new period, a guard intra) starts afresh
     if (plan_.length == 0) {
       // The error-bounded intra choice looks one frame ahead.
@@ -187,7 +187,7 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
     if (!coded(fap)) continue;
     plan_.pred_min[static_cast<size_t>(fap)] = std::min(plan_.pred_min[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
     plan_.pred_max[static_cast<size_t>(fap)] = std::max(plan_.pred_max[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
-    if (options_.max_error > 0) plan_.level_counts.Count(fap, levels[static_cast<size_t>(fap)]);
+    if (choosing_levels()) plan_.level_counts.Count(fap, levels[static_cast<size_t>(fap)]);
   }
   return true;
 }
@@ -205,7 +205,7 @@ void Encoder::ChooseIntraLevels(size_t index) {
     std::optional<int64_t> next_value;
     if (next && next->has(fap)) next_value = next->value(fap);
     const int64_t level =
-        ChooseIntraLevel(frame.value(fap), step, options_.max_error, plan_.limits.intra(fap), next_value);
+        ChooseIntraLevel(frame.value(fap), step, ErrorBound(fap), plan_.limits.intra(fap), next_value);
     const int64_t value = Dequantise(level, step);
     if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
   }
@@ -217,85 +217,121 @@ void Encoder::ChoosePredictedLevels(size_t index) {
     if (!plan_.coded_mask.test(static_cast<size_t>(fap - 1))) continue;
     const int64_t step = FapStep(fap, options_.fap_quant);
     const int64_t base = plan_.recon.low[static_cast<size_t>(fap)];
-    const int64_t level = ChoosePredictedLevel(fap, frame.value(fap), base, step, options_.max_error,
+    const int64_t level = ChoosePredictedLevel(fap, frame.value(fap), base, step, ErrorBound(fap),
                                                plan_.limits.pred(fap), plan_.level_counts);
     const int64_t value = base + Dequantise(level, step);
     if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
   }
 }
 
-// Error-bounded mode, once a period is planned: the choices are greedy, frame by frame, so for
-// each FAP compare the whole period's code length with the plain quantiser's levels (same
-// frames, the ranges each would get) and keep the plain ones where they cost no more. A FAP's
-// levels touch only its own model, range and reconstruction, so FAPs can be mixed freely.
-void Encoder::KeepPlainLevelsWhereCheaper() {
+// Once a period is planned with levels chosen frame by frame (greedy under the adaptive
+// model), try whole-period rules for each FAP as well (RuleLevels: nearest, toward zero, hold
+// the previous level), each with the ranges it would get, and keep the cheapest sequence. A
+// FAP's levels touch only its own model, range and reconstruction, so FAPs mix freely. Ties
+// keep the nearest levels, then the greedy ones.
+void Encoder::KeepCheapestLevelsPerFap() {
   const size_t length = plan_.length;
-  const int q = options_.fap_quant;
   const FapMask& mask = plan_.coded_mask;
-  std::array<std::vector<int64_t>, kNumFaps + 1> chosen, plain;  // [FAP]: intra level, then P levels
-  PeriodPlan plain_plan = plan_;
-  std::vector<int> candidates;
+  constexpr std::array kRules = {LevelRule::kNearest, LevelRule::kTowardZero, LevelRule::kHoldPrevious,
+                                 LevelRule::kCommonest};
+  using Levels = std::vector<int64_t>;
+  std::array<Levels, kNumFaps + 1> greedy;  // [FAP]: intra level, then P levels
+  std::array<std::array<std::optional<Levels>, kRules.size()>, kNumFaps + 1> by_rule;
+  std::vector<int> faps;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!mask.test(static_cast<size_t>(fap - 1))) continue;
     const size_t n = static_cast<size_t>(fap);
-    const int64_t step = FapStep(fap, q);
-    int64_t recon_chosen = 0, recon_plain = 0;
-    bool fits = true;
-    for (size_t i = 0; i < length && fits; ++i) {
-      const bool intra = i == 0;
-      const int64_t c = Quantise(pending_[i].frame.value(fap) - (intra ? 0 : recon_chosen), step);
-      const int64_t p = Quantise(pending_[i].input.value(fap) - (intra ? 0 : recon_plain), step);
-      recon_chosen = (intra ? 0 : recon_chosen) + Dequantise(c, step);
-      recon_plain = (intra ? 0 : recon_plain) + Dequantise(p, step);
-      fits = (intra ? plan_.limits.intra(fap) : plan_.limits.pred(fap)).contains(p) && InInt32Range(recon_plain);
-      chosen[n].push_back(c);
-      plain[n].push_back(p);
+    const int64_t step = steps_[n];
+    std::vector<int64_t> inputs(length);
+    int64_t recon = 0;
+    for (size_t i = 0; i < length; ++i) {
+      inputs[i] = pending_[i].input.value(fap);
+      const int64_t level = Quantise(pending_[i].frame.value(fap) - (i == 0 ? 0 : recon), step);
+      recon = (i == 0 ? 0 : recon) + Dequantise(level, step);
+      greedy[n].push_back(level);
     }
-    if (!fits) continue;
-    plain_plan.intra_level[n] = plain[n][0];
-    plain_plan.pred_min[n] = 0;  // a one-frame period has no P levels
-    plain_plan.pred_max[n] = 0;
-    for (size_t i = 1; i < length; ++i) {
-      plain_plan.pred_min[n] = std::min(plain_plan.pred_min[n], plain[n][i]);
-      plain_plan.pred_max[n] = std::max(plain_plan.pred_max[n], plain[n][i]);
+    for (size_t r = 0; r < kRules.size(); ++r) {
+      by_rule[n][r] = RuleLevels(kRules[r], inputs, step, ErrorBound(fap), plan_.limits.intra(fap),
+                                 plan_.limits.pred(fap));
+      if (by_rule[n][r] == greedy[n]) by_rule[n][r].reset();  // nothing to gain
     }
-    if (plain[n] != chosen[n]) candidates.push_back(fap);
+    faps.push_back(fap);
   }
-  if (candidates.empty()) return;
-  // The ranges the decoder would hold under either choice (§5.4).
+  // The ranges the decoder would hold under each choice (§5.4): one header per rule, every
+  // FAP the rule reaches taking the rule's levels (range codes are per FAP).
   auto ranges_for = [&](const PeriodPlan& plan) {
-    RangeState r = state_.ranges;
-    r.BeginIntraPlane(q);
-    r.ApplyMinMax(ChooseIntraHeader(plan, mask).minmax, mask, q);
-    return r;
+    RangeState ranges = state_.ranges;
+    ranges.BeginIntraPlane(options_.fap_quant);
+    ranges.ApplyMinMax(ChooseIntraHeader(plan, mask).minmax, mask, options_.fap_quant);
+    return ranges;
   };
-  const RangeState chosen_ranges = ranges_for(plan_), plain_ranges = ranges_for(plain_plan);
-  auto code_length = [](const RangeState& r, int fap, const std::vector<int64_t>& levels) {
-    return PeriodCodeLength(r.intra(fap), levels[0], r.pred(fap), std::span(levels).subspan(1));
+  auto code_length = [](const RangeState& ranges, int fap, const Levels& levels) {
+    return PeriodCodeLength(ranges.intra(fap), levels[0], ranges.pred(fap), std::span(levels).subspan(1));
   };
-  std::vector<int> use_plain;
-  for (const int fap : candidates)
-    if (code_length(plain_ranges, fap, plain[static_cast<size_t>(fap)]) <=
-        code_length(chosen_ranges, fap, chosen[static_cast<size_t>(fap)]))
-      use_plain.push_back(fap);
-  if (use_plain.empty()) return;
-  std::vector<FapFrame> kept(length);
-  for (size_t i = 0; i < length; ++i) {
-    kept[i] = pending_[i].frame;
-    for (const int fap : use_plain) pending_[i].frame.values[static_cast<size_t>(fap - 1)] = pending_[i].input.value(fap);
+  const RangeState greedy_ranges = ranges_for(plan_);
+  std::array<double, kNumFaps + 1> best_bits{};
+  std::array<int, kNumFaps + 1> best_rule{};  // index into kRules, -1 = greedy
+  for (const int fap : faps) {
+    best_bits[static_cast<size_t>(fap)] = code_length(greedy_ranges, fap, greedy[static_cast<size_t>(fap)]);
+    best_rule[static_cast<size_t>(fap)] = -1;
   }
+  for (size_t r = 0; r < kRules.size(); ++r) {
+    PeriodPlan rule_plan = plan_;
+    bool any = false;
+    for (const int fap : faps) {
+      const size_t n = static_cast<size_t>(fap);
+      if (!by_rule[n][r]) continue;
+      const Levels& levels = *by_rule[n][r];
+      rule_plan.intra_level[n] = levels[0];
+      rule_plan.pred_min[n] = 0;
+      rule_plan.pred_max[n] = 0;
+      for (size_t i = 1; i < levels.size(); ++i) {
+        rule_plan.pred_min[n] = std::min(rule_plan.pred_min[n], levels[i]);
+        rule_plan.pred_max[n] = std::max(rule_plan.pred_max[n], levels[i]);
+      }
+      any = true;
+    }
+    if (!any) continue;
+    const RangeState rule_ranges = ranges_for(rule_plan);
+    for (const int fap : faps) {
+      const size_t n = static_cast<size_t>(fap);
+      if (!by_rule[n][r]) continue;
+      const double bits = code_length(rule_ranges, fap, *by_rule[n][r]);
+      // The nearest rule (r = 0) wins ties; a later rule must be strictly cheaper.
+      if (r == 0 ? bits <= best_bits[n] : bits < best_bits[n]) {
+        best_bits[n] = bits;
+        best_rule[n] = static_cast<int>(r);
+      }
+    }
+  }
+  std::vector<FapFrame> kept(length);
+  bool changed = false;
+  for (size_t i = 0; i < length; ++i) kept[i] = pending_[i].frame;
+  for (const int fap : faps) {
+    const size_t n = static_cast<size_t>(fap);
+    if (best_rule[n] < 0) continue;
+    changed = true;
+    // Code the values the levels reconstruct to: the plain quantiser maps each back to its level.
+    const Levels& levels = *by_rule[n][static_cast<size_t>(best_rule[n])];
+    int64_t recon = 0;
+    for (size_t i = 0; i < length; ++i) {
+      recon = (i == 0 ? 0 : recon) + Dequantise(levels[i], steps_[n]);
+      pending_[i].frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(recon);
+    }
+  }
+  if (!changed) return;
   // Plan the period again over the mixed values: every FAP fits its own choice's ranges.
-  PeriodPlan greedy = plan_;
+  PeriodPlan planned = plan_;
   plan_ = PeriodPlan{};
   plan_.max_length = length;
   replanning_ = true;
   const Status replanned = ExtendPlan(/*flush_all=*/true);
   replanning_ = false;
   if (replanned.ok() && plan_.length == length) {
-    plan_.closed = greedy.closed;
+    plan_.closed = planned.closed;
     return;
   }
-  plan_ = std::move(greedy);  // cannot happen; keep the greedy choice rather than fail
+  plan_ = std::move(planned);  // cannot happen; keep the frame-by-frame choice rather than fail
   for (size_t i = 0; i < length; ++i) pending_[i].frame = kept[i];
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -117,12 +118,19 @@ class Encoder {
     PredictedLevelCounts level_counts;  // error-bounded mode: the P levels chosen so far
   };
   explicit Encoder(const EncoderOptions& options) : options_(options) {}
+  // Levels are chosen, not just rounded, whenever a value has more than one admissible level:
+  // always with max_error, and at fap_quant > 0 where a value lies half a step from two levels
+  // (the step QP_i * fap_quant is even at every even quantiser).
+  bool choosing_levels() const { return options_.max_error > 0 || options_.fap_quant > 0; }
+  int64_t ErrorBound(int fap) const {
+    return std::max<int64_t>(options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
+  }
   Status EncodeBuffered(bool flush_all);
   Status ExtendPlan(bool flush_all);
   bool PredictedFrameFits(const FapFrame& frame);
   void ChooseIntraLevels(size_t index);
   void ChoosePredictedLevels(size_t index);
-  void KeepPlainLevelsWhereCheaper();
+  void KeepCheapestLevelsPerFap();
   FapMask CodedMask(const FapFrame& frame) const;
   Status EncodePeriod(bool last_of_stream);
   IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;

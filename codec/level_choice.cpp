@@ -1,6 +1,7 @@
 #include "codec/level_choice.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <tuple>
 
@@ -75,6 +76,55 @@ int64_t ChoosePredictedLevel(int fap, int64_t x, int64_t base, int64_t step, int
   const LevelInterval window = Intersect(AdmissibleLevels(x, base, step, max_error), range);
   if (window.empty()) return plain;
   return counts.MostFrequent(fap, window, plain);
+}
+
+std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const int64_t> values, int64_t step,
+                                               int64_t max_error, const LevelRange& intra_limit,
+                                               const LevelRange& pred_limit) {
+  if (values.empty()) return std::nullopt;
+  PredictedLevelCounts commonest;  // the nearest rule's P levels (FAP slot 0)
+  if (rule == LevelRule::kCommonest) {
+    const auto nearest = RuleLevels(LevelRule::kNearest, values, step, max_error, intra_limit, pred_limit);
+    if (!nearest) return std::nullopt;
+    for (size_t i = 1; i < nearest->size(); ++i) commonest.Count(0, (*nearest)[i]);
+  }
+  auto fits_int32 = [](int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; };
+  std::vector<int64_t> levels;
+  levels.reserve(values.size());
+  int64_t level = 0;
+  if (rule == LevelRule::kNearest) {
+    level = Quantise(values[0], step);
+  } else {
+    const LevelInterval window = Intersect(AdmissibleLevels(values[0], 0, step, max_error), intra_limit);
+    if (window.empty()) return std::nullopt;
+    std::optional<int64_t> next;
+    if (values.size() > 1) next = values[1];
+    level = rule == LevelRule::kTowardZero ? std::clamp<int64_t>(0, window.lo, window.hi)
+                                           : ChooseIntraLevel(values[0], step, max_error, intra_limit, next);
+  }
+  if (!intra_limit.contains(level)) return std::nullopt;
+  int64_t recon = Dequantise(level, step);
+  if (!fits_int32(recon)) return std::nullopt;
+  levels.push_back(level);
+  int64_t previous = 0;
+  for (size_t i = 1; i < values.size(); ++i) {
+    if (rule == LevelRule::kNearest) {
+      level = Quantise(values[i] - recon, step);
+      if (!pred_limit.contains(level)) return std::nullopt;
+    } else {
+      const LevelInterval window = Intersect(AdmissibleLevels(values[i], recon, step, max_error), pred_limit);
+      if (window.empty()) return std::nullopt;
+      if (rule == LevelRule::kCommonest)
+        level = commonest.MostFrequent(0, window, Quantise(values[i] - recon, step));
+      else
+        level = std::clamp<int64_t>(rule == LevelRule::kTowardZero ? 0 : previous, window.lo, window.hi);
+    }
+    recon += Dequantise(level, step);
+    if (!fits_int32(recon)) return std::nullopt;
+    levels.push_back(level);
+    previous = level;
+  }
+  return levels;
 }
 
 double PeriodCodeLength(const LevelRange& intra_range, int64_t intra_level, const LevelRange& pred_range,

@@ -61,6 +61,20 @@ int64_t ChooseIntraLevel(int64_t x, int64_t step, int64_t max_error, const Level
 int64_t ChoosePredictedLevel(int fap, int64_t x, int64_t base, int64_t step, int64_t max_error,
                              const LevelRange& range, const PredictedLevelCounts& counts);
 
+// Whole-period rules the encoder also tries for each FAP, beside its frame-by-frame choice:
+// the nearest level (the plain quantiser), the admissible level nearest zero, and the
+// admissible level nearest the previous P level (long runs of one symbol), and the admissible
+// level the nearest rule uses most often over the period (fewer distinct symbols).
+enum class LevelRule { kNearest, kTowardZero, kHoldPrevious, kCommonest };
+
+// One FAP's levels over a period under `rule`, closed loop: the intra level of values[0]
+// (nearest, or toward values[1] as ChooseIntraLevel does), then the P level of each later
+// value. Every level lies in its limits and reconstructs within max_error of its value (the
+// nearest rule: within the quantiser's own bound) to an int32; nullopt when one cannot.
+std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const int64_t> values, int64_t step,
+                                               int64_t max_error, const LevelRange& intra_limit,
+                                               const LevelRange& pred_limit);
+
 // Ideal code length in bits of one FAP's levels over an intra period: the intra level under its
 // uniform model, then the P levels under the adaptive P model as the coder updates it (§6.2,
 // halving included). The arithmetic coder spends this within a few bits per segment, so the
