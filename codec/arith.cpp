@@ -9,8 +9,11 @@ void AcModel::Reset(int symbols, bool adaptive) {
   n_ = symbols;
   adaptive_ = adaptive;
   last_ = symbols / 2;  // a search hint only: the middle is the zero residual of symmetric ranges
+  const bool tabled = symbols >= 1 && symbols <= static_cast<int>(kAcMaxFrequency);
+  inverse_ = tabled ? TotalInverse(static_cast<uint32_t>(symbols)) : 0;
   if (!adaptive) return;
-  cum_.resize(static_cast<size_t>(symbols) + 1);
+  // n + 1 entries, plus one vector of slack: Update adds in whole 8-entry vectors.
+  cum_.assign(static_cast<size_t>(symbols) + 1 + kCumSlack, 0);
   for (int j = 0; j <= symbols; ++j) cum_[static_cast<size_t>(j)] = static_cast<uint16_t>(symbols - j);
 }
 

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "codec/bit_io.h"
@@ -55,6 +56,9 @@ class AcModel {
   int size() const { return n_; }
   bool adaptive() const { return adaptive_; }
   uint32_t total() const { return adaptive_ ? cum_[0] : static_cast<uint32_t>(n_); }
+  // TotalInverse(total()), kept current by Reset and Update: the table is 128 KB, and looking
+  // it up when the model changes keeps that load off the next symbol's critical path.
+  uint64_t total_inverse() const { return inverse_; }
   uint32_t cum(int s) const { return adaptive_ ? cum_[static_cast<size_t>(s)] : static_cast<uint32_t>(n_ - s); }
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
@@ -69,9 +73,11 @@ class AcModel {
 
  private:
   void Halve();
-  std::vector<uint16_t> cum_;  // n + 1 entries when adaptive
+  static constexpr size_t kCumSlack = 8;
+  std::vector<uint16_t> cum_;  // n + 1 entries (and kCumSlack unused ones) when adaptive
   int n_ = 0;
   int last_ = 0;  // the last symbol coded (a search hint)
+  uint64_t inverse_ = 0;
   bool adaptive_ = false;
 };
 
@@ -96,6 +102,11 @@ class ArithCoder {
   // Decodes one symbol and adapts m if adaptive. Returns -1 if the code value left the model
   // (impossible for any bit sequence with a well-formed state; kept as a guard).
   int DecodeSymbol(BitReader& in, AcModel& m);
+  // A whole low-level segment: decodes models[which[i]] into out[which[i]] for every i, with
+  // the coder registers held in locals across symbols (the decoder's hot loop). Returns the
+  // index i whose symbol left its model, or -1 when all decoded.
+  template <class Models, class Out>
+  int DecodeSymbols(BitReader& in, Models& models, std::span<const uint8_t> which, Out& out);
 
   // --- segment end --------------------------------------------------------------------
   // Flush (§6.5); returns the number of zeros after the segment's last 1 (the zero run the
@@ -109,10 +120,26 @@ class ArithCoder {
   // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3).
   void Narrow(const AcModel& m, int s) {
     const uint32_t length = high_ - low_ + 1;
-    const uint64_t inverse = TotalInverse(m.total());
+    const uint64_t inverse = m.total_inverse();
     high_ = low_ - 1 + DivideByTotal(length * m.cum(s), inverse);
     low_ = low_ + DivideByTotal(length * m.cum(s + 1), inverse);
   }
+  // The decoder state a symbol touches, copied to locals for a run of symbols.
+  struct DecodeRegisters {
+    uint32_t low, high, code;
+    int zero_run;
+    uint64_t destuffed;
+  };
+  DecodeRegisters LoadRegisters() const { return {low_, high_, code_, zero_run_, destuffed_count_}; }
+  void StoreRegisters(const DecodeRegisters& r) {
+    low_ = r.low;
+    high_ = r.high;
+    code_ = r.code;
+    zero_run_ = r.zero_run;
+    destuffed_count_ = r.destuffed;
+  }
+  static int DecodeWith(DecodeRegisters& r, ArithCoder& coder, BitReader& in, AcModel& m);
+  uint32_t ReadDestuffedBits(DecodeRegisters& r, BitReader& in, int count);
   void EmitBit(BitWriter& out, uint32_t bit);
   void EmitBits(BitWriter& out, uint32_t bits, int count);  // count <= 16
   void EmitRun(BitWriter& out, uint32_t bit, uint32_t count);
@@ -169,11 +196,38 @@ inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length) const {
   return s;
 }
 
+// Counting s adds 1 to cum[0..s], about half the model for the zero residual of a symmetric
+// range; eight entries at a time (GCC/Clang vector extension: SSE2 on x86-64, NEON on arm64),
+// the last vector masked, halves the decoder's time in this loop.
+namespace detail {
+using U16x8 = uint16_t __attribute__((vector_size(16)));
+// kLeadingOnes[k]: lanes 0..k-1 are 1.
+alignas(16) inline constexpr uint16_t kLeadingOnes[8][8] = {
+    {0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 0, 0, 0, 0, 0},
+    {1, 1, 1, 1, 0, 0, 0, 0}, {1, 1, 1, 1, 1, 0, 0, 0}, {1, 1, 1, 1, 1, 1, 0, 0}, {1, 1, 1, 1, 1, 1, 1, 0}};
+inline void AddOneToPrefix(uint16_t* cum, int count) {
+  U16x8 v;
+  for (; count >= 8; count -= 8, cum += 8) {
+    __builtin_memcpy(&v, cum, sizeof v);
+    v += 1;
+    __builtin_memcpy(cum, &v, sizeof v);
+  }
+  if (count > 0) {
+    U16x8 ones;
+    __builtin_memcpy(&ones, kLeadingOnes[count], sizeof ones);
+    __builtin_memcpy(&v, cum, sizeof v);
+    v += ones;
+    __builtin_memcpy(cum, &v, sizeof v);
+  }
+}
+}  // namespace detail
+
 inline void AcModel::Update(int s) {
   if (!adaptive_) return;
   uint16_t* cum = cum_.data();
   if (cum[0] == kAcMaxFrequency) [[unlikely]] Halve();
-  for (int j = 0; j <= s; ++j) ++cum[j];
+  detail::AddOneToPrefix(cum, s + 1);  // entries past n are slack (kCumSlack)
+  inverse_ = TotalInverse(cum[0]);
   last_ = s;
 }
 
@@ -226,49 +280,86 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   for (int i = count - 1; i >= 0; --i) EmitBit(out, (bits >> i) & 1u);
 }
 
-inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
+// One symbol on the registers r (§6.5 decoding steps 1-5, then §6.2's update).
+[[gnu::always_inline]] inline int ArithCoder::DecodeWith(DecodeRegisters& r, ArithCoder& coder, BitReader& in,
+                                                         AcModel& m) {
   if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
-  const uint32_t length = high_ - low_ + 1;
+  const uint32_t length = r.high - r.low + 1;
   const uint32_t total = m.total();
   // §6.5 step 2: c = floor(num / length), with num < 2^30. Adaptive models search with
   // num >= cum * length instead (no division); uniform ones need c itself, and a double
   // division gives it exactly (an integer quotient is exact, any other lies at least
   // 1/length below the next integer, far more than the rounding error).
-  const uint32_t num = (code_ - low_ + 1) * total - 1;
-  if (code_ < low_ || num >= total * length) [[unlikely]] return -1;
+  const uint32_t num = (r.code - r.low + 1) * total - 1;
+  if (r.code < r.low || num >= total * length) [[unlikely]] return -1;
   const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
                              : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
-  Narrow(m, s);
+  // §6.3 steps 1-3, as Narrow does for the encoder.
+  const uint64_t inverse = m.total_inverse();
+  uint32_t high = r.low - 1 + DivideByTotal(length * m.cum(s), inverse);
+  uint32_t low = r.low + DivideByTotal(length * m.cum(s + 1), inverse);
 
   // Renormalisation: see CommonPrefix / MiddleRun.
-  uint32_t low = low_, high = high_, code = code_;
   const int k = CommonPrefix(low, high);
   low = (low << k) & 0xFFFFu;
   high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
   const int e3 = MiddleRun(low, high);
-  const int shifts = k + e3;
-  const uint32_t bits = ReadDestuffedBits(in, shifts);
-  code = ((code << k) & 0xFFFFu) | (bits >> e3);
+  const uint32_t bits = coder.ReadDestuffedBits(r, in, k + e3);
+  const uint32_t code = ((r.code << k) & 0xFFFFu) | (bits >> e3);
   const uint32_t e3_mask = (1u << e3) - 1;
-  low_ = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
-  high_ = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | e3_mask;
-  code_ = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & e3_mask);
+  r.low = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
+  r.high = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | e3_mask;
+  r.code = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & e3_mask);
   m.Update(s);
   return s;
 }
 
-inline uint32_t ArithCoder::ReadDestuffedBits(BitReader& in, int count) {
+inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
+  DecodeRegisters r = LoadRegisters();
+  const int s = DecodeWith(r, *this, in, m);
+  StoreRegisters(r);
+  return s;
+}
+
+template <class Models, class Out>
+int ArithCoder::DecodeSymbols(BitReader& in, Models& models, std::span<const uint8_t> which, Out& out) {
+  DecodeRegisters r = LoadRegisters();
+  for (size_t i = 0; i < which.size(); ++i) {
+    const int s = DecodeWith(r, *this, in, models[which[i]]);
+    if (s < 0) [[unlikely]] {
+      StoreRegisters(r);
+      return static_cast<int>(i);
+    }
+    out[which[i]] = s;
+  }
+  StoreRegisters(r);
+  return -1;
+}
+
+inline uint32_t ArithCoder::ReadDestuffedBits(DecodeRegisters& r, BitReader& in, int count) {
   // No stuffing check can fall inside the run when the zero counter cannot reach 22 before
   // its last bit: then the bits are read at once and the counter follows from them.
-  if (zero_run_ + count <= kStuffingZeroRun && count <= 24 && in.remaining() >= static_cast<uint64_t>(count)) {
+  if (r.zero_run + count <= kStuffingZeroRun && count <= 24 && in.remaining() >= static_cast<uint64_t>(count))
+      [[likely]] {
     if (count == 0) return 0;
     const uint32_t bits = in.ReadBitsUnchecked(count);
-    zero_run_ = bits == 0 ? zero_run_ + count : __builtin_ctz(bits);
-    destuffed_count_ += static_cast<uint64_t>(count);
+    r.zero_run = bits == 0 ? r.zero_run + count : __builtin_ctz(bits);
+    r.destuffed += static_cast<uint64_t>(count);
     return bits;
   }
+  zero_run_ = r.zero_run;  // the bit-by-bit path keeps the stuffing bookkeeping in members
+  destuffed_count_ = r.destuffed;
   uint32_t bits = 0;
   for (int i = 0; i < count; ++i) bits = (bits << 1) | ReadDestuffedBit(in);
+  r.zero_run = zero_run_;
+  r.destuffed = destuffed_count_;
+  return bits;
+}
+
+inline uint32_t ArithCoder::ReadDestuffedBits(BitReader& in, int count) {
+  DecodeRegisters r = LoadRegisters();
+  const uint32_t bits = ReadDestuffedBits(r, in, count);
+  StoreRegisters(r);
   return bits;
 }
 

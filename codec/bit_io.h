@@ -106,8 +106,13 @@ class BitReader {
     const uint64_t byte = pos_ >> 3;
     const uint64_t size_bytes = size_bits_ >> 3;
     uint32_t window = 0;  // the 4 bytes from `byte`, zero past the end
-    for (uint64_t i = 0; i < 4; ++i)
-      window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
+    if (byte + 4 <= size_bytes) {
+      const uint8_t* d = data_ + byte;
+      window = uint32_t{d[0]} << 24 | uint32_t{d[1]} << 16 | uint32_t{d[2]} << 8 | d[3];
+    } else {
+      for (uint64_t i = 0; i < 4; ++i)
+        window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
+    }
     const uint32_t v = (window << (pos_ & 7)) >> (32 - count);
     pos_ += static_cast<uint64_t>(count);
     return v;

@@ -38,6 +38,12 @@ class AcWriteVisitor {
   void BeginSegment() { coder_.StartEncoding(); }
   // `what`: FAP number (3..68) or -1 - k for high-level value k.
   Status Symbol(AcModel& m, int& s, int what);
+  // Twin of AcReadVisitor::Symbols: symbols[which[i]] with models[which[i]], in order.
+  template <class Models, class Out>
+  Status Symbols(Models& models, std::span<const uint8_t> which, Out& symbols) {
+    for (const uint8_t index : which) FBA_RETURN_IF_ERROR(Symbol(models[index], symbols[index], index));
+    return Status::Ok();
+  }
   Status EndSegment() {
     const int zeros = coder_.FinishEncoding(out_);
     if (ends_) ends_->push_back({out_.position(), zeros});
@@ -64,6 +70,12 @@ class AcReadVisitor {
   Status Symbol(AcModel& m, int& s, int what) {
     s = coder_.DecodeSymbol(in_, m);
     if (s < 0) return SymbolError(what);
+    return Status::Ok();
+  }
+  template <class Models, class Out>
+  Status Symbols(Models& models, std::span<const uint8_t> which, Out& symbols) {
+    const int failed = coder_.DecodeSymbols(in_, models, which, symbols);
+    if (failed >= 0) return SymbolError(which[static_cast<size_t>(failed)]);
     return Status::Ok();
   }
   Status EndSegment();
@@ -101,7 +113,7 @@ Status VisitPlaneData(V& v, const FapMask& mask, std::span<const uint8_t> active
   // The low-level segment is always present, even when empty (then it is just "01").
   auto& low = intra ? models.intra : models.pred;
   v.BeginSegment();
-  for (const uint8_t fap : active_low_faps) FBA_RETURN_IF_ERROR(v.Symbol(low[fap], s.low[fap], fap));
+  FBA_RETURN_IF_ERROR(v.Symbols(low, active_low_faps, s.low));
   return v.EndSegment();
 }
 
