@@ -30,29 +30,26 @@ LevelInterval AdmissibleLevels(int64_t x, int64_t base, int64_t step, int64_t ma
   return {CeilDiv(d - max_error, step), FloorDiv(d + max_error, step)};
 }
 
-void PredictedLevelCounts::Count(int fap, int64_t level) {
-  auto& v = counts_[static_cast<size_t>(fap)];
-  auto it = std::lower_bound(v.begin(), v.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
-  if (it != v.end() && it->first == level)
+void LevelHistogram::Count(int64_t level) {
+  auto it = std::lower_bound(counts_.begin(), counts_.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
+  if (it != counts_.end() && it->first == level)
     ++it->second;
   else
-    v.insert(it, {level, 1});
+    counts_.insert(it, {level, 1});
 }
 
-uint32_t PredictedLevelCounts::count(int fap, int64_t level) const {
-  const auto& v = counts_[static_cast<size_t>(fap)];
-  auto it = std::lower_bound(v.begin(), v.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
-  return (it != v.end() && it->first == level) ? it->second : 0;
+uint32_t LevelHistogram::count(int64_t level) const {
+  auto it = std::lower_bound(counts_.begin(), counts_.end(), level, [](const auto& e, int64_t l) { return e.first < l; });
+  return (it != counts_.end() && it->first == level) ? it->second : 0;
 }
 
-int64_t PredictedLevelCounts::MostFrequent(int fap, const LevelInterval& window, int64_t plain) const {
+int64_t LevelHistogram::MostFrequent(const LevelInterval& window, int64_t plain) const {
   // Unseen levels all have count 0; the best of them is the window's level nearest `plain`.
   int64_t best = std::clamp(plain, window.lo, window.hi);
   uint32_t best_count = 0;
   auto rank = [plain](int64_t l) { return std::tuple(Magnitude(l - plain), Magnitude(l), l); };
-  const auto& v = counts_[static_cast<size_t>(fap)];
-  auto it = std::lower_bound(v.begin(), v.end(), window.lo, [](const auto& e, int64_t l) { return e.first < l; });
-  for (; it != v.end() && it->first <= window.hi; ++it) {
+  auto it = std::lower_bound(counts_.begin(), counts_.end(), window.lo, [](const auto& e, int64_t l) { return e.first < l; });
+  for (; it != counts_.end() && it->first <= window.hi; ++it) {
     if (it->second > best_count || (it->second == best_count && rank(it->first) < rank(best))) {
       best = it->first;
       best_count = it->second;
@@ -82,11 +79,11 @@ std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const i
                                                int64_t max_error, const LevelRange& intra_limit,
                                                const LevelRange& pred_limit) {
   if (values.empty()) return std::nullopt;
-  PredictedLevelCounts commonest;  // the nearest rule's P levels (FAP slot 0)
+  LevelHistogram commonest;  // the nearest rule's P levels
   if (rule == LevelRule::kCommonest) {
     const auto nearest = RuleLevels(LevelRule::kNearest, values, step, max_error, intra_limit, pred_limit);
     if (!nearest) return std::nullopt;
-    for (size_t i = 1; i < nearest->size(); ++i) commonest.Count(0, (*nearest)[i]);
+    for (size_t i = 1; i < nearest->size(); ++i) commonest.Count((*nearest)[i]);
   }
   auto fits_int32 = [](int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; };
   std::vector<int64_t> levels;
@@ -115,7 +112,7 @@ std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const i
       const LevelInterval window = Intersect(AdmissibleLevels(values[i], recon, step, max_error), pred_limit);
       if (window.empty()) return std::nullopt;
       if (rule == LevelRule::kCommonest)
-        level = commonest.MostFrequent(0, window, Quantise(values[i] - recon, step));
+        level = commonest.MostFrequent(window, Quantise(values[i] - recon, step));
       else
         level = std::clamp<int64_t>(rule == LevelRule::kTowardZero ? 0 : previous, window.lo, window.hi);
     }

@@ -32,20 +32,32 @@ struct LevelInterval {
 // Levels l with |base + dequant(l, step) - x| <= max_error (step 0: dequant is the identity).
 LevelInterval AdmissibleLevels(int64_t x, int64_t base, int64_t step, int64_t max_error);
 
-// How often each predicted level was chosen since the intra plane, per FAP: the adaptive P
-// model's frequency of a level is 1 + this count (§6.2) until the model's first halving,
-// whatever the alphabet, so the planner can rank levels before the tight ranges are known.
-class PredictedLevelCounts {
+// How often each level was chosen: the adaptive P model's frequency of a level is 1 + its
+// count since the intra plane (§6.2) until the model's first halving, whatever the alphabet,
+// so levels can be ranked before the tight ranges are known.
+class LevelHistogram {
  public:
-  void Count(int fap, int64_t level);
-  uint32_t count(int fap, int64_t level) const;
+  void Count(int64_t level);
+  uint32_t count(int64_t level) const;
   // The level of `window` with the largest count; ties go to the level nearest `plain`, then
   // to the smaller magnitude, then to the lower level. `window` must not be empty.
-  int64_t MostFrequent(int fap, const LevelInterval& window, int64_t plain) const;
+  int64_t MostFrequent(const LevelInterval& window, int64_t plain) const;
 
  private:
-  // [FAP number]: (level, count), sorted by level. A period holds few distinct levels.
-  std::array<std::vector<std::pair<int64_t, uint32_t>>, kNumFaps + 1> counts_{};
+  std::vector<std::pair<int64_t, uint32_t>> counts_;  // (level, count), sorted by level; few
+};
+
+// The P levels chosen since the intra plane, per FAP.
+class PredictedLevelCounts {
+ public:
+  void Count(int fap, int64_t level) { counts_[static_cast<size_t>(fap)].Count(level); }
+  uint32_t count(int fap, int64_t level) const { return counts_[static_cast<size_t>(fap)].count(level); }
+  int64_t MostFrequent(int fap, const LevelInterval& window, int64_t plain) const {
+    return counts_[static_cast<size_t>(fap)].MostFrequent(window, plain);
+  }
+
+ private:
+  std::array<LevelHistogram, kNumFaps + 1> counts_{};  // [FAP number]
 };
 
 // The intra level of value x: inside `range` and within max_error of x if possible, nearest to
