@@ -14,7 +14,7 @@
 #include <tuple>
 #include <utility>
 
-#include "bench/bench_csv.h"
+#include "csv_table.h"
 #include "codec/decoder.h"
 #include "codec/encoder.h"
 #include "fba/fap_file.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/bench_csv.h"
+#include "csv_table.h"
 #include "test_support.h"
 
 namespace fba {

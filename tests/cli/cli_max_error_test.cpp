@@ -11,7 +11,7 @@
 #include <map>
 #include <string>
 
-#include "bench/bench_csv.h"
+#include "csv_table.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "test_support.h"

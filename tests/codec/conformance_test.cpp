@@ -13,6 +13,7 @@
 #include "codec_test_util.h"
 #include "conformance/md5.h"
 #include "conformance/vector_defs.h"
+#include "csv_table.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "test_support.h"
@@ -25,32 +26,6 @@ struct ManifestRow {
   size_t frames = 0;
 };
 
-// Splits one CSV line with "quoted" fields ("" inside quotes is a quote).
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
 std::vector<ManifestRow> ReadManifest() {
   std::ifstream in(fba::testing::SourceDir() / "conformance" / "manifest.csv");
   std::vector<ManifestRow> rows;
@@ -58,7 +33,7 @@ std::vector<ManifestRow> ReadManifest() {
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const std::vector<std::string> f = SplitCsv(line);
+    const std::vector<std::string> f = fba::testing::SplitCsvLine(line);
     if (f.size() != 7) {
       ADD_FAILURE() << "bad manifest line: " << line;
       continue;

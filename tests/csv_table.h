@@ -1,4 +1,4 @@
-// Reading the CSV files `fba bench` writes (RFC 4180 quoting), for the bench and CLI tests.
+// Reading CSV files (RFC 4180 quoting): what `fba bench` writes, conformance/manifest.csv.
 #pragma once
 
 #include <map>
