@@ -117,13 +117,19 @@ class ArithCoder {
   [[nodiscard]] bool FinishDecoding(BitReader& in, uint64_t* violation_bit);
 
  private:
-  // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3).
-  void Narrow(const AcModel& m, int s) {
-    const uint32_t length = high_ - low_ + 1;
+  // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3), then the
+  // renormalisation's shifts (see CommonPrefix / MiddleRun below).
+  static void Narrow(uint32_t& low, uint32_t& high, const AcModel& m, int s) {
+    const uint32_t length = high - low + 1;
     const uint64_t inverse = m.total_inverse();
-    high_ = low_ - 1 + DivideByTotal(length * m.cum(s), inverse);
-    low_ = low_ + DivideByTotal(length * m.cum(s + 1), inverse);
+    high = low - 1 + DivideByTotal(length * m.cum(s), inverse);
+    low = low + DivideByTotal(length * m.cum(s + 1), inverse);
   }
+  struct Shifts {
+    int prefix;  // k: leading bits low and high agree on, shifted out
+    int middle;  // e3: "low >= Q1 and high < Q3" steps after them
+  };
+  static Shifts Renormalise(uint32_t& low, uint32_t& high);
   // The decoder state a symbol touches, copied to locals for a run of symbols.
   struct DecodeRegisters {
     uint32_t low, high, code;
@@ -138,7 +144,7 @@ class ArithCoder {
     zero_run_ = r.zero_run;
     destuffed_count_ = r.destuffed;
   }
-  static int DecodeWith(DecodeRegisters& r, ArithCoder& coder, BitReader& in, AcModel& m);
+  int DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m);
   uint32_t ReadDestuffedBits(DecodeRegisters& r, BitReader& in, int count);
   void EmitBit(BitWriter& out, uint32_t bit);
   void EmitBits(BitWriter& out, uint32_t bits, int count);  // count <= 16
@@ -169,22 +175,13 @@ class ArithCoder {
 
 inline int AcModel::FindSymbol(uint32_t c) const {
   if (!adaptive_) return n_ - 1 - static_cast<int>(c);  // cum[k] = n - k <= c  <=>  k >= n - c
-  const uint16_t* cum = cum_.data();
-  // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
-  // usually takes a step or two. cum[0] > c and cum[n] = 0 <= c bound both walks.
-  int s = last_;
-  if (c >= cum[s]) {
-    do {
-      --s;
-    } while (c >= cum[s]);
-  } else {
-    while (cum[s + 1] > c) ++s;
-  }
-  return s;
+  return FindSymbolScaled(c, 1);
 }
 
 inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length) const {
   const uint16_t* cum = cum_.data();
+  // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
+  // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks.
   int s = last_;
   if (num >= cum[s] * length) {
     do {
@@ -247,25 +244,30 @@ inline int MiddleRun(uint32_t low, uint32_t high) {
   return __builtin_clz(~run);
 }
 
+inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high) {
+  const int k = CommonPrefix(low, high);
+  low = (low << k) & 0xFFFFu;
+  high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
+  const int e3 = MiddleRun(low, high);
+  low = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
+  high = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | ((1u << e3) - 1);
+  return {k, e3};
+}
+
 inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
   if (m.size() <= 1) return;  // a one-symbol model owns the whole interval: nothing changes
-  Narrow(m, s);
-  uint32_t low = low_, high = high_;
-  const int k = CommonPrefix(low, high);
-  if (k > 0) {
-    const uint32_t prefix = low >> (16 - k);
+  Narrow(low_, high_, m, s);
+  const uint32_t narrowed_low = low_;
+  const Shifts shifts = Renormalise(low_, high_);
+  if (const int k = shifts.prefix; k > 0) {
+    const uint32_t prefix = narrowed_low >> (16 - k);
     const uint32_t first = prefix >> (k - 1);
     EmitBits(out, first, 1);
     EmitRun(out, first ^ 1u, pending_);
     pending_ = 0;
     EmitBits(out, prefix & ((1u << (k - 1)) - 1), k - 1);
-    low = (low << k) & 0xFFFFu;
-    high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
   }
-  const int e3 = MiddleRun(low, high);
-  pending_ += static_cast<uint32_t>(e3);
-  low_ = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
-  high_ = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | ((1u << e3) - 1);
+  pending_ += static_cast<uint32_t>(shifts.middle);
   m.Update(s);
 }
 
@@ -281,8 +283,7 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
 }
 
 // One symbol on the registers r (§6.5 decoding steps 1-5, then §6.2's update).
-[[gnu::always_inline]] inline int ArithCoder::DecodeWith(DecodeRegisters& r, ArithCoder& coder, BitReader& in,
-                                                         AcModel& m) {
+[[gnu::always_inline]] inline int ArithCoder::DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m) {
   if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
   const uint32_t length = r.high - r.low + 1;
   const uint32_t total = m.total();
@@ -294,29 +295,19 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   if (r.code < r.low || num >= total * length) [[unlikely]] return -1;
   const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
                              : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
-  // §6.3 steps 1-3, as Narrow does for the encoder.
-  const uint64_t inverse = m.total_inverse();
-  uint32_t high = r.low - 1 + DivideByTotal(length * m.cum(s), inverse);
-  uint32_t low = r.low + DivideByTotal(length * m.cum(s + 1), inverse);
-
-  // Renormalisation: see CommonPrefix / MiddleRun.
-  const int k = CommonPrefix(low, high);
-  low = (low << k) & 0xFFFFu;
-  high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
-  const int e3 = MiddleRun(low, high);
-  const uint32_t bits = coder.ReadDestuffedBits(r, in, k + e3);
+  Narrow(r.low, r.high, m, s);
+  // The code value goes through the same shifts, taking in the next bits.
+  const auto [k, e3] = Renormalise(r.low, r.high);
+  const uint32_t bits = ReadDestuffedBits(r, in, k + e3);
   const uint32_t code = ((r.code << k) & 0xFFFFu) | (bits >> e3);
-  const uint32_t e3_mask = (1u << e3) - 1;
-  r.low = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
-  r.high = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | e3_mask;
-  r.code = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & e3_mask);
+  r.code = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & ((1u << e3) - 1));
   m.Update(s);
   return s;
 }
 
 inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
   DecodeRegisters r = LoadRegisters();
-  const int s = DecodeWith(r, *this, in, m);
+  const int s = DecodeWith(r, in, m);
   StoreRegisters(r);
   return s;
 }
@@ -325,7 +316,7 @@ template <class Models, class Out>
 int ArithCoder::DecodeSymbols(BitReader& in, Models& models, std::span<const uint8_t> which, Out& out) {
   DecodeRegisters r = LoadRegisters();
   for (size_t i = 0; i < which.size(); ++i) {
-    const int s = DecodeWith(r, *this, in, models[which[i]]);
+    const int s = DecodeWith(r, in, models[which[i]]);
     if (s < 0) [[unlikely]] {
       StoreRegisters(r);
       return static_cast<int>(i);
