@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <utility>
 
@@ -16,10 +15,6 @@ uint64_t PeekWindow(uint64_t x) { return (x % 8 == 0) ? x + 8 : (x + 7) / 8 * 8;
 // Bits of a plane inside D's peek window below which the window cannot hold a start code
 // (see MayPoseAsStartCode).
 constexpr uint64_t kSafePeekBits = 21;
-
-bool InInt32Range(int64_t v) {
-  return v >= std::numeric_limits<int32_t>::min() && v <= std::numeric_limits<int32_t>::max();
-}
 
 }  // namespace
 
@@ -192,8 +187,8 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
   return true;
 }
 
-// Error-bounded mode: replace each coded low-level value by the reconstruction of the chosen
-// level. The plain quantiser maps that value back to exactly the chosen level (a multiple of
+// Level choice (error-bounded mode, and half-step ties in plain mode): replace each coded
+// low-level value by the reconstruction of the chosen level. The plain quantiser maps that value back to exactly the chosen level (a multiple of
 // the step quantises to itself), so the planner's tight ranges and the plane writer code the
 // choice as made here.
 void Encoder::ChooseIntraLevels(size_t index) {
@@ -201,13 +196,13 @@ void Encoder::ChooseIntraLevels(size_t index) {
   const FapFrame* next = index + 1 < pending_.size() ? &pending_[index + 1].input : nullptr;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!plan_.coded_mask.test(static_cast<size_t>(fap - 1))) continue;
-    const int64_t step = FapStep(fap, options_.fap_quant);
+    const int64_t step = steps_[static_cast<size_t>(fap)];
     std::optional<int64_t> next_value;
     if (next && next->has(fap)) next_value = next->value(fap);
     const int64_t level =
         ChooseIntraLevel(frame.value(fap), step, ErrorBound(fap), plan_.limits.intra(fap), next_value);
     const int64_t value = Dequantise(level, step);
-    if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
+    if (FitsInt32(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
   }
 }
 
@@ -215,18 +210,19 @@ void Encoder::ChoosePredictedLevels(size_t index) {
   FapFrame& frame = pending_[index].frame;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!plan_.coded_mask.test(static_cast<size_t>(fap - 1))) continue;
-    const int64_t step = FapStep(fap, options_.fap_quant);
+    const int64_t step = steps_[static_cast<size_t>(fap)];
     const int64_t base = plan_.recon.low[static_cast<size_t>(fap)];
     const int64_t level = ChoosePredictedLevel(fap, frame.value(fap), base, step, ErrorBound(fap),
                                                plan_.limits.pred(fap), plan_.level_counts);
     const int64_t value = base + Dequantise(level, step);
-    if (InInt32Range(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
+    if (FitsInt32(value)) frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(value);
   }
 }
 
 // Once a period is planned with levels chosen frame by frame (greedy under the adaptive
 // model), try whole-period rules for each FAP as well (RuleLevels: nearest, toward zero, hold
-// the previous level), each with the ranges it would get, and keep the cheapest sequence. A
+// the previous level, the commonest nearest level), each with the ranges it would get, and
+// keep the cheapest sequence. A
 // FAP's levels touch only its own model, range and reconstruction, so FAPs mix freely. Ties
 // keep the nearest levels, then the greedy ones.
 void Encoder::KeepCheapestLevelsPerFap() {
@@ -243,11 +239,11 @@ void Encoder::KeepCheapestLevelsPerFap() {
     const size_t n = static_cast<size_t>(fap);
     const int64_t step = steps_[n];
     std::vector<int64_t> inputs(length);
-    int64_t recon = 0;
+    int32_t recon = 0;  // coded values fit int32, and so do their reconstructions
     for (size_t i = 0; i < length; ++i) {
       inputs[i] = pending_[i].input.value(fap);
-      const int64_t level = Quantise(pending_[i].frame.value(fap) - (i == 0 ? 0 : recon), step);
-      recon = (i == 0 ? 0 : recon) + Dequantise(level, step);
+      const int64_t level = LevelForStep(pending_[i].frame.value(fap), i == 0, step, recon);
+      recon = static_cast<int32_t>(ReconForStep(level, i == 0, step, recon));
       greedy[n].push_back(level);
     }
     for (size_t r = 0; r < kRules.size(); ++r) {
@@ -313,10 +309,10 @@ void Encoder::KeepCheapestLevelsPerFap() {
     changed = true;
     // Code the values the levels reconstruct to: the plain quantiser maps each back to its level.
     const Levels& levels = *by_rule[n][static_cast<size_t>(best_rule[n])];
-    int64_t recon = 0;
+    int32_t recon = 0;  // RuleLevels keeps every reconstruction within int32
     for (size_t i = 0; i < length; ++i) {
-      recon = (i == 0 ? 0 : recon) + Dequantise(levels[i], steps_[n]);
-      pending_[i].frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(recon);
+      recon = static_cast<int32_t>(ReconForStep(levels[i], i == 0, steps_[n], recon));
+      pending_[i].frame.values[static_cast<size_t>(fap - 1)] = recon;
     }
   }
   if (!changed) return;

@@ -98,7 +98,7 @@ class Encoder {
 
  private:
   struct PendingFrame {
-    FapFrame frame;  // what is coded: the input, or in error-bounded mode the chosen levels' values
+    FapFrame frame;  // what is coded: the values of the chosen levels (the input at quant 0)
     FrameExtras extras;
     int64_t number = 0;
     FapFrame input;  // as given; every planning of the frame starts from it
@@ -115,7 +115,7 @@ class Encoder {
     std::array<int64_t, kNumFaps + 1> intra_level{};
     std::array<int64_t, kNumFaps + 1> pred_min{};
     std::array<int64_t, kNumFaps + 1> pred_max{};
-    PredictedLevelCounts level_counts;  // error-bounded mode: the P levels chosen so far
+    PredictedLevelCounts level_counts;  // the P levels chosen so far (choosing_levels())
   };
   explicit Encoder(const EncoderOptions& options) : options_(options) {}
   // Levels are chosen, not just rounded, whenever a value has more than one admissible level:
@@ -151,7 +151,7 @@ class Encoder {
   int64_t frames_added_ = 0;
   int64_t next_frame_index_ = 0;  // frame slot of the next plane
   bool finished_ = false;
-  bool replanning_ = false;  // planning values already chosen (error-bounded mode): keep them
+  bool replanning_ = false;  // planning values whose levels are already chosen: keep them
   bool first_plane_ = true;
   uint64_t last_plane_start_ = 32;
   bool last_plane_had_start_code_ = false;

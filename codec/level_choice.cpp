@@ -1,7 +1,6 @@
 #include "codec/level_choice.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <tuple>
 
@@ -85,7 +84,6 @@ std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const i
     if (!nearest) return std::nullopt;
     for (size_t i = 1; i < nearest->size(); ++i) commonest.Count((*nearest)[i]);
   }
-  auto fits_int32 = [](int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; };
   std::vector<int64_t> levels;
   levels.reserve(values.size());
   int64_t level = 0;
@@ -101,7 +99,7 @@ std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const i
   }
   if (!intra_limit.contains(level)) return std::nullopt;
   int64_t recon = Dequantise(level, step);
-  if (!fits_int32(recon)) return std::nullopt;
+  if (!FitsInt32(recon)) return std::nullopt;
   levels.push_back(level);
   int64_t previous = 0;
   for (size_t i = 1; i < values.size(); ++i) {
@@ -117,7 +115,7 @@ std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const i
         level = std::clamp<int64_t>(rule == LevelRule::kTowardZero ? 0 : previous, window.lo, window.hi);
     }
     recon += Dequantise(level, step);
-    if (!fits_int32(recon)) return std::nullopt;
+    if (!FitsInt32(recon)) return std::nullopt;
     levels.push_back(level);
     previous = level;
   }

@@ -111,7 +111,7 @@ inline int64_t LevelForStep(int64_t value, bool intra, int64_t step, int32_t rec
   return Quantise(intra ? value : value - recon, step);
 }
 inline int64_t ReconForStep(int64_t level, bool intra, int64_t step, int32_t recon) {
-  return (intra ? 0 : int64_t{recon}) + (step == 0 ? level : level * step);
+  return (intra ? 0 : int64_t{recon}) + Dequantise(level, step);
 }
 inline bool FitsInt32(int64_t v) { return v >= INT32_MIN && v <= INT32_MAX; }
 
