@@ -65,6 +65,29 @@ inline std::vector<uint8_t> EncodeOrDie(const FapTrack& track, const EncoderOpti
   return enc.ok() ? enc->bytes : std::vector<uint8_t>{};
 }
 
+// The stream through the frame-at-a-time API, bytes taken after every frame (empty on failure).
+inline std::vector<uint8_t> EncodeFrameAtATime(const FapTrack& track, const EncoderOptions& options) {
+  auto enc = Encoder::Create(options);
+  EXPECT_TRUE(enc.ok()) << enc.status().message();
+  if (!enc.ok()) return {};
+  std::vector<uint8_t> streamed;
+  auto take = [&] {
+    const std::vector<uint8_t> part = enc->TakeBytes();
+    streamed.insert(streamed.end(), part.begin(), part.end());
+  };
+  for (const FapFrame& f : track.frames) {
+    const Status added = enc->AddFrame(f);
+    EXPECT_TRUE(added.ok()) << added.message();
+    if (!added.ok()) return {};
+    take();
+  }
+  const Status finished = enc->Finish();
+  EXPECT_TRUE(finished.ok()) << finished.message();
+  if (!finished.ok()) return {};
+  take();
+  return streamed;
+}
+
 // Coded values and masks equal (frame numbers aside).
 inline void ExpectSameFaps(const FapTrack& want, const FapTrack& got) {
   ASSERT_EQ(want.frames.size(), got.frames.size());

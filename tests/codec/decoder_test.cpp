@@ -129,17 +129,8 @@ TEST(Encoder, StreamedBytesEqualTheWholeStreamAndAreDeterministic) {
   const FapTrack track = SmoothTrack(25, 300, Face() | MaskOf({2}), 100);
   EncoderOptions opt;
   opt.intra_period = 50;
-  auto enc = Encoder::Create(opt);
-  ASSERT_TRUE(enc.ok());
-  std::vector<uint8_t> streamed;
-  for (const FapFrame& f : track.frames) {
-    ASSERT_TRUE(enc->AddFrame(f).ok());
-    const auto part = enc->TakeBytes();
-    streamed.insert(streamed.end(), part.begin(), part.end());
-  }
-  ASSERT_TRUE(enc->Finish().ok());
-  const auto tail = enc->TakeBytes();
-  streamed.insert(streamed.end(), tail.begin(), tail.end());
+  const std::vector<uint8_t> streamed = testing::EncodeFrameAtATime(track, opt);
+  ASSERT_FALSE(streamed.empty());
   EXPECT_EQ(streamed, testing::EncodeOrDie(track, opt));
   EXPECT_EQ(testing::EncodeOrDie(track, opt), testing::EncodeOrDie(track, opt));
 }

@@ -146,18 +146,7 @@ TEST(MaxError, DeterministicAndTheSameFrameAtATime) {
   const EncoderOptions options = Options(2, 12, 40);
   const auto once = EncodeOrDie(track, options);
   EXPECT_EQ(once, EncodeOrDie(track, options));
-  auto enc = Encoder::Create(options);
-  ASSERT_TRUE(enc.ok());
-  std::vector<uint8_t> streamed;
-  for (const FapFrame& f : track.frames) {
-    ASSERT_TRUE(enc->AddFrame(f).ok());
-    const auto bytes = enc->TakeBytes();
-    streamed.insert(streamed.end(), bytes.begin(), bytes.end());
-  }
-  ASSERT_TRUE(enc->Finish().ok());
-  const auto rest = enc->TakeBytes();
-  streamed.insert(streamed.end(), rest.begin(), rest.end());
-  EXPECT_EQ(streamed, once);
+  EXPECT_EQ(testing::EncodeFrameAtATime(track, options), once);
 }
 
 TEST(MaxError, HoldsUnderEveryRangeChoiceAndStreamOption) {
