@@ -27,8 +27,9 @@ inline constexpr int kStuffingZeroRun = 22;  // after 22 zeros a '1' is stuffed
 inline constexpr int kDecoderFillBits = 16;
 inline constexpr int kDecoderRewindBits = 14;
 // Upper bound on coded bits per symbol: after narrowing the interval is at least 1 wide
-// (length > Q1 >= total), and each shift doubles it until it exceeds Q1 again.
-inline constexpr int kMaxShiftsPerSymbol = 15;
+// (length > Q1 >= total), each shift doubles it, and it never exceeds 2^16. A width of exactly
+// 1 (low = high) takes all 16 shifts: its top bits agree until the last.
+inline constexpr int kMaxShiftsPerSymbol = 16;
 
 // Exact floor(a / total) by multiplication: with inverse = ceil(2^44 / total), total <= 16383
 // and a <= 65536 * total (a = length * cum, cum <= total), (a * inverse) >> 44 is exact (the
