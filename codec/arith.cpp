@@ -1,5 +1,7 @@
 #include "codec/arith.h"
 
+#include <algorithm>
+
 namespace fba::codec {
 
 // ---------------------------------------------------------------------------------------
@@ -81,8 +83,12 @@ int ArithCoder::FinishEncoding(BitWriter& out) {
 uint32_t ArithCoder::AfterLongZeroRun(BitReader& in, uint32_t bit) {
   if (bit == 1 && zero_run_ == kStuffingZeroRun) {  // the stuffed '1': the next bit is data
     zero_run_ = 0;
+    recent_stuffing_[stuffing_bits_ % recent_stuffing_.size()] = destuffed_count_ + 1;  // it precedes bit count + 1
     ++stuffing_bits_;
-    last_stuffing_index_ = destuffed_count_ + 1;  // it precedes de-stuffed bit number count + 1
+    if (in.remaining() == 0) {  // the data ends with the stuffing bit: as RefillBitByBit does
+      data_end_index_ = std::min(data_end_index_, destuffed_count_);
+      return 0;
+    }
     return in.ReadBit();
   }
   if (violation_index_ == 0) {
@@ -94,38 +100,63 @@ uint32_t ArithCoder::AfterLongZeroRun(BitReader& in, uint32_t bit) {
   return bit;
 }
 
+uint64_t ArithCoder::RefillBitByBit(uint64_t window, BitReader& in) {
+  for (int marker = std::countr_zero(window); kWindowEnd - marker < kMaxShiftsPerSymbol; --marker) {
+    uint32_t bit = 0;
+    if (in.remaining() > 0) {
+      bit = ReadDestuffedBit(in);
+    } else {
+      // Past the end the decoder reads zeros, as D does; only decoding them is a truncation
+      // (FinishDecoding tells), buffering them ahead is not.
+      data_end_index_ = std::min(data_end_index_, destuffed_count_);
+      ++destuffed_count_;
+    }
+    window = (window - (uint64_t{1} << marker)) | (uint64_t{bit << 1 | 1u} << (marker - 1));
+  }
+  return window;
+}
+
+uint64_t ArithCoder::StuffingBitsBefore(uint64_t destuffed_index) const {
+  const uint64_t kept = std::min<uint64_t>(stuffing_bits_, recent_stuffing_.size());
+  uint64_t later = 0;
+  for (uint64_t i = 0; i < kept; ++i) later += recent_stuffing_[i] > destuffed_index ? 1 : 0;
+  return stuffing_bits_ - later;
+}
+
 void ArithCoder::StartDecoding(BitReader& in, Rewind rewind) {
   rewind_ = rewind;
   zero_run_ = 0;
-  low_ = 0;
-  high_ = kAcTop;
-  code_ = 0;
   destuffed_count_ = 0;
+  data_end_index_ = UINT64_MAX;
   stuffing_bits_ = 0;
-  last_stuffing_index_ = 0;
   violation_index_ = 0;
   segment_start_ = in.position();
-  code_ = ReadDestuffedBits(in, kDecoderFillBits);
+  // The 16 fill bits become the code value (low = 0): the marker starts above bit 47.
+  StoreRegisters({0, kAcTop, Refill(uint64_t{1} << (kWindowEnd + kDecoderFillBits), in)});
+}
+
+uint64_t ArithCoder::DecodePosition() const {
+  const uint64_t decoded = decoded_bits();
+  return segment_start_ + decoded + StuffingBitsBefore(decoded);
 }
 
 bool ArithCoder::FinishDecoding(BitReader& in, uint64_t* violation_bit) {
-  const uint64_t own_bits = destuffed_count_ - kDecoderRewindBits;  // = shifts + 2, what E wrote
-  if (rewind_ == Rewind::kReferenceD) {
-    if (violation_index_ != 0) {
-      if (violation_bit) *violation_bit = violation_position_;
-      return false;
-    }
-    in.Seek(in.position() - kDecoderRewindBits);
-    return true;
-  }
-  if (violation_index_ != 0 && violation_index_ <= own_bits) {
+  const uint64_t decoded = decoded_bits();  // D's reads: the 16 fill bits and one per shift
+  if (decoded > data_end_index_) in.MarkOverrun();
+  const uint64_t own_bits = decoded - kDecoderRewindBits;  // = shifts + 2, what E wrote
+  // D stops at a 0 where stuffing is due among the bits it read; the recommended rule only
+  // among the segment's own bits (past them it is a field that followed a long zero run).
+  const uint64_t checked = rewind_ == Rewind::kReferenceD ? decoded : own_bits;
+  if (violation_index_ != 0 && violation_index_ <= checked) {
     if (violation_bit) *violation_bit = violation_position_;
     return false;
   }
-  // Raw position after de-stuffed bit N-14: every stuffing bit before it counts. Stuffing bits
-  // are at least 22 de-stuffed bits apart, so at most the last one lies in the read-ahead.
-  const uint64_t stuffing = stuffing_bits_ - (last_stuffing_index_ > own_bits ? 1 : 0);
-  in.Seek(segment_start_ + own_bits + stuffing);
+  // kReferenceD: move back exactly 14 raw bits from where D's reads ended. Recommended: the raw
+  // position after de-stuffed bit N-14, every stuffing bit before it counted.
+  const uint64_t end = rewind_ == Rewind::kReferenceD
+                           ? segment_start_ + decoded + StuffingBitsBefore(decoded) - kDecoderRewindBits
+                           : segment_start_ + own_bits + StuffingBitsBefore(own_bits);
+  in.Seek(end);
   return true;
 }
 

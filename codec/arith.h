@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -83,8 +84,9 @@ class AcModel {
 };
 
 // Coder state for one direction at a time. Encoding: low, high, pending (bits to follow) and the
-// zero run of emitted bits. Decoding: low, high, code value, the zero run of read bits, and the
-// raw position after each of the last 16 de-stuffed bits (for the §6.5 rewind rule).
+// zero run of emitted bits. Decoding: low, high, the code value (as its distance from low, with
+// the de-stuffed bits read ahead), the zero run of read bits, and the counts of de-stuffed and
+// stuffing bits that place the §6.5 rewind.
 class ArithCoder {
  public:
   // How the decoder ends a segment (§6.5).
@@ -116,6 +118,8 @@ class ArithCoder {
   // Rewinds `in` to the end of the segment. Fails if stuffing was violated inside the segment's
   // own bits (or anywhere, in kReferenceD mode); `violation_bit` then holds the raw position.
   [[nodiscard]] bool FinishDecoding(BitReader& in, uint64_t* violation_bit);
+  // Raw position of the next bit the decoder has not used (it reads ahead; `in` is further on).
+  uint64_t DecodePosition() const;
 
  private:
   // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3), then the
@@ -131,43 +135,64 @@ class ArithCoder {
     int middle;  // e3: "low >= Q1 and high < Q3" steps after them
   };
   static Shifts Renormalise(uint32_t& low, uint32_t& high);
-  // The decoder state a symbol touches, copied to locals for a run of symbols.
+  // The decoder state a symbol touches, copied to locals for a run of symbols. The code value
+  // is kept as its distance from low, at the top of a 64-bit word with the next de-stuffed bits
+  // below it: every renormalisation shift maps low and the code value by the same x -> 2x - c
+  // (c = 2^16 for a prefix bit, 2 * Q1 for a middle step), so the distance just doubles and
+  // takes in the next bit, and one shift of the word does all of a symbol's steps. That keeps
+  // the bit reader off the chain from one symbol to the next.
+  //
+  // Below the distance come the bits read ahead, then a single 1 that marks their end: with
+  // fewer than 16 of them (the most one symbol can take) the marker sits above bit 31, so
+  // "refill?" is one test of the low word and no count needs a register.
+  static constexpr int kOffsetShift = 48;  // bits 63..48: code - low
+  static constexpr int kWindowEnd = 47;    // the marker's place with nothing read ahead
   struct DecodeRegisters {
-    uint32_t low, high, code;
-    int zero_run;
-    uint64_t destuffed;
+    uint32_t low, high;
+    uint64_t window;  // code - low, the bits read ahead, the end marker, zeros
   };
-  DecodeRegisters LoadRegisters() const { return {low_, high_, code_, zero_run_, destuffed_count_}; }
+  static int BufferedBits(uint64_t window) { return kWindowEnd - std::countr_zero(window); }
+  static bool NeedsRefill(uint64_t window) { return static_cast<uint32_t>(window) == 0; }
+  DecodeRegisters LoadRegisters() const { return {low_, high_, window_}; }
   void StoreRegisters(const DecodeRegisters& r) {
     low_ = r.low;
     high_ = r.high;
-    code_ = r.code;
-    zero_run_ = r.zero_run;
-    destuffed_count_ = r.destuffed;
+    window_ = r.window;
   }
   int DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m);
-  uint32_t ReadDestuffedBits(DecodeRegisters& r, BitReader& in, int count);
+  // Reads ahead until at least kMaxShiftsPerSymbol bits are buffered: 32 raw bits at once where
+  // no stuffing bit can be among them, else bit by bit through the stuffing bookkeeping. By
+  // value, so the symbol loop's registers never need an address (and stay in registers).
+  uint64_t Refill(uint64_t window, BitReader& in);
+  uint64_t RefillBitByBit(uint64_t window, BitReader& in);
+  uint64_t decoded_bits() const {
+    return destuffed_count_ - static_cast<uint64_t>(static_cast<int64_t>(BufferedBits(window_)));
+  }
+  uint64_t StuffingBitsBefore(uint64_t destuffed_index) const;
   void EmitBit(BitWriter& out, uint32_t bit);
   void EmitBits(BitWriter& out, uint32_t bits, int count);  // count <= 16
   void EmitRun(BitWriter& out, uint32_t bit, uint32_t count);
   void EmitBitPlusPending(BitWriter& out, uint32_t bit);
   uint32_t ReadDestuffedBit(BitReader& in);
-  uint32_t ReadDestuffedBits(BitReader& in, int count);
   uint32_t AfterLongZeroRun(BitReader& in, uint32_t bit);
 
   uint32_t low_ = 0;
   uint32_t high_ = kAcTop;
   uint32_t pending_ = 0;  // encoder: opposite bits to follow
-  uint32_t code_ = 0;     // decoder: code value
-  int zero_run_ = 0;
+  int zero_run_ = 0;      // zeros at the end of the bits written (encoder) or read (decoder)
+  uint64_t window_ = 0;   // decoder: DecodeRegisters::window
 
   // Decoder bookkeeping for the rewind.
   Rewind rewind_ = Rewind::kRecommended;
   uint64_t segment_start_ = 0;        // raw position of the segment's first bit
-  uint64_t destuffed_count_ = 0;      // de-stuffed bits read in this segment
-  uint64_t stuffing_bits_ = 0;        // stuffing bits removed in this segment
-  uint64_t last_stuffing_index_ = 0;  // de-stuffed bit the last stuffing bit preceded
-  uint64_t violation_index_ = 0;      // de-stuffed index of the first 0 where stuffing was due
+  uint64_t destuffed_count_ = 0;  // de-stuffed bits read in this segment (decoded and buffered)
+  uint64_t data_end_index_ = 0;   // de-stuffed bits read when the data ran out (zeros follow)
+  uint64_t stuffing_bits_ = 0;    // stuffing bits removed in this segment
+  // The de-stuffed bit each of the last stuffing bits preceded (ring, by stuffing_bits_): at
+  // most 3 can lie past the segment's own bits (14 read-ahead + at most 47 buffered, and 22
+  // zeros between any two stuffing bits).
+  std::array<uint64_t, 4> recent_stuffing_{};
+  uint64_t violation_index_ = 0;  // de-stuffed index of the first 0 where stuffing was due
   uint64_t violation_position_ = 0;
 };
 
@@ -286,24 +311,54 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
 // One symbol on the registers r (§6.5 decoding steps 1-5, then §6.2's update).
 [[gnu::always_inline]] inline int ArithCoder::DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m) {
   if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
+  if (NeedsRefill(r.window)) [[unlikely]] r.window = Refill(r.window, in);
   const uint32_t length = r.high - r.low + 1;
   const uint32_t total = m.total();
+  const auto offset = static_cast<uint32_t>(r.window >> kOffsetShift);  // code - low
+  if (offset >= length) [[unlikely]] return -1;  // code above high
   // §6.5 step 2: c = floor(num / length), with num < 2^30. Adaptive models search with
   // num >= cum * length instead (no division); uniform ones need c itself, and a double
   // division gives it exactly (an integer quotient is exact, any other lies at least
   // 1/length below the next integer, far more than the rounding error).
-  const uint32_t num = (r.code - r.low + 1) * total - 1;
-  if (r.code < r.low || num >= total * length) [[unlikely]] return -1;
+  const uint32_t num = (offset + 1) * total - 1;
   const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
                              : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
+  const uint32_t old_low = r.low;
   Narrow(r.low, r.high, m, s);
-  // The code value goes through the same shifts, taking in the next bits.
+  r.window -= uint64_t{r.low - old_low} << kOffsetShift;
   const auto [k, e3] = Renormalise(r.low, r.high);
-  const uint32_t bits = ReadDestuffedBits(r, in, k + e3);
-  const uint32_t code = ((r.code << k) & 0xFFFFu) | (bits >> e3);
-  r.code = (code & 0x8000u) | ((code << e3) & 0x7FFFu) | (bits & ((1u << e3) - 1));
+  r.window <<= k + e3;
   m.Update(s);
   return s;
+}
+
+// A stuffing bit can only be due among 32 raw bits read after `zero_run` zeros if their
+// leading zeros complete a run of 22, or if they hold 22 zeros in a row themselves.
+inline bool StuffingMayBeDue(uint32_t raw, int zero_run) {
+  if (zero_run + std::countl_zero(raw) >= kStuffingZeroRun) return true;
+  // Bit i of `zeros` ends up set when raw bits i, i+1, ..., i+21 are all 0.
+  uint32_t zeros = ~raw;
+  zeros &= zeros >> 1;  // 2 in a row
+  zeros &= zeros >> 2;  // 4
+  zeros &= zeros >> 4;  // 8
+  zeros &= zeros >> 8;  // 16
+  zeros &= zeros >> 6;  // 22
+  return zeros != 0;
+}
+
+inline uint64_t ArithCoder::Refill(uint64_t window, BitReader& in) {
+  if (in.remaining() >= 32) {
+    const uint32_t raw = in.PeekBitsUnchecked(32);
+    if (!StuffingMayBeDue(raw, zero_run_)) [[likely]] {
+      in.SkipUnchecked(32);
+      zero_run_ = std::countr_zero(raw);  // raw != 0: 32 zeros would hold 22
+      destuffed_count_ += 32;
+      // The 32 bits take the marker's place (bit 32 or above) and the marker moves below them.
+      const int marker = std::countr_zero(window);
+      return (window - (uint64_t{1} << marker)) | ((uint64_t{raw} << 1 | 1u) << (marker - 32));
+    }
+  }
+  return RefillBitByBit(window, in);
 }
 
 inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
@@ -326,33 +381,6 @@ int ArithCoder::DecodeSymbols(BitReader& in, Models& models, std::span<const uin
   }
   StoreRegisters(r);
   return -1;
-}
-
-inline uint32_t ArithCoder::ReadDestuffedBits(DecodeRegisters& r, BitReader& in, int count) {
-  // No stuffing check can fall inside the run when the zero counter cannot reach 22 before
-  // its last bit: then the bits are read at once and the counter follows from them.
-  if (r.zero_run + count <= kStuffingZeroRun && count <= 24 && in.remaining() >= static_cast<uint64_t>(count))
-      [[likely]] {
-    if (count == 0) return 0;
-    const uint32_t bits = in.ReadBitsUnchecked(count);
-    r.zero_run = bits == 0 ? r.zero_run + count : __builtin_ctz(bits);
-    r.destuffed += static_cast<uint64_t>(count);
-    return bits;
-  }
-  zero_run_ = r.zero_run;  // the bit-by-bit path keeps the stuffing bookkeeping in members
-  destuffed_count_ = r.destuffed;
-  uint32_t bits = 0;
-  for (int i = 0; i < count; ++i) bits = (bits << 1) | ReadDestuffedBit(in);
-  r.zero_run = zero_run_;
-  r.destuffed = destuffed_count_;
-  return bits;
-}
-
-inline uint32_t ArithCoder::ReadDestuffedBits(BitReader& in, int count) {
-  DecodeRegisters r = LoadRegisters();
-  const uint32_t bits = ReadDestuffedBits(r, in, count);
-  StoreRegisters(r);
-  return bits;
 }
 
 inline uint32_t ArithCoder::ReadDestuffedBit(BitReader& in) {

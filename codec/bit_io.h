@@ -4,6 +4,7 @@
 // sits on top of these two classes.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -101,22 +102,20 @@ class BitReader {
     for (int i = 0; i < count; ++i) v = (v << 1) | ReadBit();
     return v;
   }
-  // count (1..24) bits that are known to be there (remaining() >= count).
-  uint32_t ReadBitsUnchecked(int count) {
+  // The next `count` (1..32) bits, known to be there (remaining() >= count), without moving.
+  uint32_t PeekBitsUnchecked(int count) const {
     const uint64_t byte = pos_ >> 3;
     const uint64_t size_bytes = size_bits_ >> 3;
-    uint32_t window = 0;  // the 4 bytes from `byte`, zero past the end
-    if (byte + 4 <= size_bytes) {
-      const uint8_t* d = data_ + byte;
-      window = uint32_t{d[0]} << 24 | uint32_t{d[1]} << 16 | uint32_t{d[2]} << 8 | d[3];
+    uint64_t window = 0;  // the 8 bytes from `byte`, zero past the end
+    if (byte + 8 <= size_bytes) {
+      __builtin_memcpy(&window, data_ + byte, sizeof window);
+      if constexpr (std::endian::native == std::endian::little) window = __builtin_bswap64(window);
     } else {
-      for (uint64_t i = 0; i < 4; ++i)
-        window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
+      for (uint64_t i = 0; i < 8; ++i) window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
     }
-    const uint32_t v = (window << (pos_ & 7)) >> (32 - count);
-    pos_ += static_cast<uint64_t>(count);
-    return v;
+    return static_cast<uint32_t>((window << (pos_ & 7)) >> (64 - count));
   }
+  void SkipUnchecked(int count) { pos_ += static_cast<uint64_t>(count); }
   // The next `count` (<= 32) bits without moving, or nothing if the data ends first.
   std::optional<uint32_t> PeekBits(int count) const;
 
@@ -127,6 +126,8 @@ class BitReader {
   bool byte_aligned() const { return (pos_ & 7) == 0; }
   bool overrun() const { return overrun_; }
   void ClearOverrun() { overrun_ = false; }
+  // For readers that buffer ahead (the arithmetic decoder): a read past the end happened.
+  void MarkOverrun() { overrun_ = true; }
 
   // D's nextbits_bytealigned(): the 32 bits after the next byte boundary, where an aligned
   // position always skips one whole byte (assumed to be the 0x7F stuffing; D does not check

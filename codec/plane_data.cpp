@@ -34,7 +34,7 @@ Status AcWriteVisitor::Symbol(AcModel& m, int& s, int what) {
 }
 
 Status AcReadVisitor::SymbolError(int what) const {
-  return ErrorAt(StatusCode::kBitstreamError, ctx_, in_.position(),
+  return ErrorAt(StatusCode::kBitstreamError, ctx_, coder_.DecodePosition(),
                  "arithmetic decoder lost sync while decoding " + SymbolName(what));
 }
 
