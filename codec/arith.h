@@ -8,6 +8,7 @@
 // the decoder fills 16 bits per segment and rewinds 14 at its end.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -123,7 +124,7 @@ class ArithCoder {
 
  private:
   // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3), then the
-  // renormalisation's shifts (see CommonPrefix / MiddleRun below).
+  // renormalisation's shifts (see Renormalise below).
   static void Narrow(uint32_t& low, uint32_t& high, const AcModel& m, int s) {
     const uint32_t length = high - low + 1;
     const uint64_t inverse = m.total_inverse();
@@ -261,23 +262,24 @@ inline void AcModel::Update(int s) {
 // e3 = the length of that run. (Such a step keeps the top bits apart, so no prefix shift can
 // follow it.) The encoder emits the prefix (pending bits after its first bit) and defers e3
 // bits; the decoder shifts its code value through the same steps.
-inline int CommonPrefix(uint32_t low, uint32_t high) {
-  const uint32_t diff = low ^ high;
-  return diff == 0 ? 16 : __builtin_clz(diff) - 16;
-}
-inline int MiddleRun(uint32_t low, uint32_t high) {
-  const uint32_t run = ((low & ~high) & 0x7FFFu) << 17;  // bit 14 at bit 31
-  return __builtin_clz(~run);
-}
-
+//
+// The total n = k + e3 comes from the width instead of a second count after the first: every
+// step doubles high - low + 1, the loop stops only once it exceeds Q1 and never goes past
+// 2^16, so n is the fewest doublings f that pass Q1, or f + 1. One more step is taken when
+// f stops inside the prefix, or when the pair of bits after position f is low 1, high 0. Bit
+// 15 after the steps is low's 0 and high's 1 at the first differing place (or, with no
+// place, the last of 16 shifts). Checked against the literal loop for every low <= high.
 inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high) {
-  const int k = CommonPrefix(low, high);
-  low = (low << k) & 0xFFFFu;
-  high = ((high << k) | ((1u << k) - 1)) & 0xFFFFu;
-  const int e3 = MiddleRun(low, high);
-  low = (low & 0x8000u) | ((low << e3) & 0x7FFFu);
-  high = (high & 0x8000u) | ((high << e3) & 0x7FFFu) | ((1u << e3) - 1);
-  return {k, e3};
+  const int prefix = __builtin_clz(((low ^ high) << 16) | 0x8000u);  // 16 when low == high
+  const uint32_t width = high - low + 1;
+  const int fewest = std::max(0, __builtin_clz(2 * width - 1) - 16);  // width * 2^f > Q1
+  // (| of two 0/1 values, not ||: a branch here would be data-dependent)
+  const int one_more =
+      static_cast<int>(fewest < prefix) | static_cast<int>(((low & ~high) << (fewest + 1)) >> 15 & 1u);
+  const int n = fewest + one_more;
+  low = (low << n) & 0x7FFFu;
+  high = (((high << n) | ((1u << n) - 1)) & 0x7FFFu) | 0x8000u;
+  return {prefix, n - prefix};
 }
 
 inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
