@@ -40,12 +40,7 @@ std::vector<uint8_t> BitWriter::TakeCompleteBytesBefore(uint64_t limit) {
 std::optional<uint32_t> BitReader::PeekBits(int count) const {
   if (remaining() < static_cast<uint64_t>(count)) return std::nullopt;
   if (count == 0) return 0u;
-  // Up to 40 bits from the byte holding pos_, zero past the end.
-  const uint64_t byte = pos_ >> 3;
-  const uint64_t size_bytes = size_bits_ >> 3;
-  uint64_t window = 0;
-  for (uint64_t i = 0; i < 5; ++i) window = (window << 8) | (byte + i < size_bytes ? data_[byte + i] : 0u);
-  return static_cast<uint32_t>((window << (24 + (pos_ & 7))) >> (64 - count));
+  return PeekBitsUnchecked(count);
 }
 
 std::optional<uint32_t> BitReader::PeekNextBytealigned() const {

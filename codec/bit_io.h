@@ -96,8 +96,13 @@ class BitReader {
     ++pos_;
     return bit;
   }
-  // count <= 32.
+  // count <= 32. Past the end the missing bits read as 0 (and set the overrun flag).
   uint32_t ReadBits(int count) {
+    if (count > 0 && remaining() >= static_cast<uint64_t>(count)) [[likely]] {
+      const uint32_t v = PeekBitsUnchecked(count);
+      pos_ += static_cast<uint64_t>(count);
+      return v;
+    }
     uint32_t v = 0;
     for (int i = 0; i < count; ++i) v = (v << 1) | ReadBit();
     return v;
