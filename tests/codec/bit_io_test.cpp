@@ -1,6 +1,8 @@
 // BitWriter / BitReader: MSB-first order, bounds, sticky overrun, stuffing and peeks (§1.2).
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <random>
 #include <vector>
 
 #include "codec/bit_io.h"
@@ -35,6 +37,33 @@ TEST(BitIo, ReaderNeverReadsPastTheEnd) {
   EXPECT_TRUE(r.overrun());  // sticky
   EXPECT_EQ(r.position(), 8u);
   EXPECT_FALSE(r.PeekBits(1).has_value());
+}
+
+// ReadBits and PeekBits take a field in one load of up to 8 bytes when it is all there; near
+// the end (fewer than 8 bytes left, or fewer bits than asked) they must still equal reading bit
+// by bit, zeros and the overrun flag included.
+TEST(BitIo, FieldReadsEqualBitByBitEverywhere) {
+  std::mt19937 rng(20261215);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<uint8_t> data(rng() % 24);
+    for (uint8_t& b : data) b = static_cast<uint8_t>(rng());
+    BitReader fields(data);
+    BitReader bits(data);
+    while (bits.position() <= data.size() * 8 + 40) {
+      const int count = 1 + static_cast<int>(rng() % 32);
+      const std::optional<uint32_t> peeked = fields.PeekBits(count);
+      uint32_t expected = 0;
+      for (int i = 0; i < count; ++i) expected = (expected << 1) | bits.ReadBit();
+      ASSERT_EQ(peeked.has_value(), !bits.overrun()) << "trial " << trial;
+      if (peeked) {
+        ASSERT_EQ(*peeked, expected) << "trial " << trial;
+      }
+      ASSERT_EQ(fields.ReadBits(count), expected) << "trial " << trial << " count " << count;
+      ASSERT_EQ(fields.position(), bits.position());
+      ASSERT_EQ(fields.overrun(), bits.overrun());
+      if (bits.overrun()) break;
+    }
+  }
 }
 
 TEST(BitIo, NextStartCodeStuffing) {
