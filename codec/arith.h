@@ -139,7 +139,7 @@ class ArithCoder {
   // The decoder state a symbol touches, copied to locals for a run of symbols. The code value
   // is kept as its distance from low, at the top of a 64-bit word with the next de-stuffed bits
   // below it: every renormalisation shift maps low and the code value by the same x -> 2x - c
-  // (c = 2^16 for a prefix bit, 2 * Q1 for a middle step), so the distance just doubles and
+  // (c = 0 or 2^16 for a prefix bit, 2 * Q1 for a middle step), so the distance just doubles and
   // takes in the next bit, and one shift of the word does all of a symbol's steps. That keeps
   // the bit reader off the chain from one symbol to the next.
   //
@@ -185,7 +185,7 @@ class ArithCoder {
 
   // Decoder bookkeeping for the rewind.
   Rewind rewind_ = Rewind::kRecommended;
-  uint64_t segment_start_ = 0;        // raw position of the segment's first bit
+  uint64_t segment_start_ = 0;    // raw position of the segment's first bit
   uint64_t destuffed_count_ = 0;  // de-stuffed bits read in this segment (decoded and buffered)
   uint64_t data_end_index_ = 0;   // de-stuffed bits read when the data ran out (zeros follow)
   uint64_t stuffing_bits_ = 0;    // stuffing bits removed in this segment
