@@ -86,7 +86,7 @@ uint32_t ArithCoder::AfterLongZeroRun(BitReader& in, uint32_t bit) {
     recent_stuffing_[stuffing_bits_ % recent_stuffing_.size()] = destuffed_count_ + 1;  // it precedes bit count + 1
     ++stuffing_bits_;
     if (in.remaining() == 0) {  // the data ends with the stuffing bit: as RefillBitByBit does
-      data_end_index_ = std::min(data_end_index_, destuffed_count_);
+      NoteDataEnd();
       return 0;
     }
     return in.ReadBit();
@@ -108,7 +108,7 @@ uint64_t ArithCoder::RefillBitByBit(uint64_t window, BitReader& in) {
     } else {
       // Past the end the decoder reads zeros, as D does; only decoding them is a truncation
       // (FinishDecoding tells), buffering them ahead is not.
-      data_end_index_ = std::min(data_end_index_, destuffed_count_);
+      NoteDataEnd();
       ++destuffed_count_;
     }
     window = (window - (uint64_t{1} << marker)) | (uint64_t{bit << 1 | 1u} << (marker - 1));
@@ -116,11 +116,11 @@ uint64_t ArithCoder::RefillBitByBit(uint64_t window, BitReader& in) {
   return window;
 }
 
-uint64_t ArithCoder::StuffingBitsBefore(uint64_t destuffed_index) const {
+uint64_t ArithCoder::RawPositionAfter(uint64_t destuffed_index) const {
   const uint64_t kept = std::min<uint64_t>(stuffing_bits_, recent_stuffing_.size());
-  uint64_t later = 0;
+  uint64_t later = 0;  // stuffing bits that precede a later de-stuffed bit
   for (uint64_t i = 0; i < kept; ++i) later += recent_stuffing_[i] > destuffed_index ? 1 : 0;
-  return stuffing_bits_ - later;
+  return segment_start_ + destuffed_index + (stuffing_bits_ - later);
 }
 
 void ArithCoder::StartDecoding(BitReader& in, Rewind rewind) {
@@ -135,10 +135,7 @@ void ArithCoder::StartDecoding(BitReader& in, Rewind rewind) {
   StoreRegisters({0, kAcTop, Refill(uint64_t{1} << (kWindowEnd + kDecoderFillBits), in)});
 }
 
-uint64_t ArithCoder::DecodePosition() const {
-  const uint64_t decoded = decoded_bits();
-  return segment_start_ + decoded + StuffingBitsBefore(decoded);
-}
+uint64_t ArithCoder::DecodePosition() const { return RawPositionAfter(decoded_bits()); }
 
 bool ArithCoder::FinishDecoding(BitReader& in, uint64_t* violation_bit) {
   const uint64_t decoded = decoded_bits();  // D's reads: the 16 fill bits and one per shift
@@ -153,10 +150,8 @@ bool ArithCoder::FinishDecoding(BitReader& in, uint64_t* violation_bit) {
   }
   // kReferenceD: move back exactly 14 raw bits from where D's reads ended. Recommended: the raw
   // position after de-stuffed bit N-14, every stuffing bit before it counted.
-  const uint64_t end = rewind_ == Rewind::kReferenceD
-                           ? segment_start_ + decoded + StuffingBitsBefore(decoded) - kDecoderRewindBits
-                           : segment_start_ + own_bits + StuffingBitsBefore(own_bits);
-  in.Seek(end);
+  in.Seek(rewind_ == Rewind::kReferenceD ? RawPositionAfter(decoded) - kDecoderRewindBits
+                                         : RawPositionAfter(own_bits));
   return true;
 }
 

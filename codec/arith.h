@@ -169,7 +169,11 @@ class ArithCoder {
   uint64_t decoded_bits() const {
     return destuffed_count_ - static_cast<uint64_t>(static_cast<int64_t>(BufferedBits(window_)));
   }
-  uint64_t StuffingBitsBefore(uint64_t destuffed_index) const;
+  // Raw position right after de-stuffed bit `destuffed_index`: the segment start, that many
+  // bits, and every stuffing bit that preceded one of them.
+  uint64_t RawPositionAfter(uint64_t destuffed_index) const;
+  // The data ran out here: what is read from now on are zeros past the end.
+  void NoteDataEnd() { data_end_index_ = std::min(data_end_index_, destuffed_count_); }
   void EmitBit(BitWriter& out, uint32_t bit);
   void EmitBits(BitWriter& out, uint32_t bits, int count);  // count <= 16
   void EmitRun(BitWriter& out, uint32_t bit, uint32_t count);
