@@ -188,9 +188,9 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
 }
 
 // Level choice (error-bounded mode, and half-step ties in plain mode): replace each coded
-// low-level value by the reconstruction of the chosen level. The plain quantiser maps that value back to exactly the chosen level (a multiple of
-// the step quantises to itself), so the planner's tight ranges and the plane writer code the
-// choice as made here.
+// low-level value by the reconstruction of the chosen level. The plain quantiser maps that
+// value back to exactly the chosen level (a multiple of the step quantises to itself), so the
+// planner's tight ranges and the plane writer code the choice as made here.
 void Encoder::ChooseIntraLevels(size_t index) {
   FapFrame& frame = pending_[index].frame;
   const FapFrame* next = index + 1 < pending_.size() ? &pending_[index + 1].input : nullptr;
@@ -222,9 +222,8 @@ void Encoder::ChoosePredictedLevels(size_t index) {
 // Once a period is planned with levels chosen frame by frame (greedy under the adaptive
 // model), try whole-period rules for each FAP as well (RuleLevels: nearest, toward zero, hold
 // the previous level, the commonest nearest level), each with the ranges it would get, and
-// keep the cheapest sequence. A
-// FAP's levels touch only its own model, range and reconstruction, so FAPs mix freely. Ties
-// keep the nearest levels, then the greedy ones.
+// keep the cheapest sequence. A FAP's levels touch only its own model, range and
+// reconstruction, so FAPs mix freely. Ties keep the nearest levels, then the greedy ones.
 void Encoder::KeepCheapestLevelsPerFap() {
   const size_t length = plan_.length;
   const FapMask& mask = plan_.coded_mask;
