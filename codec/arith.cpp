@@ -132,7 +132,7 @@ void ArithCoder::StartDecoding(BitReader& in, Rewind rewind) {
   violation_index_ = 0;
   segment_start_ = in.position();
   // The 16 fill bits become the code value (low = 0): the marker starts above bit 47.
-  StoreRegisters({0, kAcTop, Refill(uint64_t{1} << (kWindowEnd + kDecoderFillBits), in)});
+  StoreRegisters({0, kAcTop + 1, Refill(uint64_t{1} << (kWindowEnd + kDecoderFillBits), in)});
 }
 
 uint64_t ArithCoder::DecodePosition() const { return RawPositionAfter(decoded_bits()); }

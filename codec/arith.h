@@ -123,14 +123,26 @@ class ArithCoder {
   uint64_t DecodePosition() const;
 
  private:
-  // Shared by both directions: the new interval for symbol s (§6.3 steps 1-3), then the
-  // renormalisation's shifts (see Renormalise below).
-  static void Narrow(uint32_t& low, uint32_t& high, const AcModel& m, int s) {
-    const uint32_t length = high - low + 1;
+  // Shared by both directions: where symbol s lies in an interval `width` wide (§6.3 steps
+  // 1-3: the new low is low + below, the new high low + above - 1), then the renormalisation's
+  // shifts (see Renormalise below).
+  struct SymbolBounds {
+    uint32_t below;  // floor(width * cum[s+1] / total)
+    uint32_t above;  // floor(width * cum[s] / total)
+  };
+  static SymbolBounds BoundsOf(uint32_t width, const AcModel& m, int s) {
     const uint64_t inverse = m.total_inverse();
-    high = low - 1 + DivideByTotal(length * m.cum(s), inverse);
-    low = low + DivideByTotal(length * m.cum(s + 1), inverse);
+    return {DivideByTotal(width * m.cum(s + 1), inverse), DivideByTotal(width * m.cum(s), inverse)};
   }
+  static void Narrow(uint32_t& low, uint32_t& high, const AcModel& m, int s) {
+    const SymbolBounds b = BoundsOf(high - low + 1, m, s);
+    high = low - 1 + b.above;
+    low = low + b.below;
+  }
+  static int CommonPrefix(uint32_t low, uint32_t high) {
+    return __builtin_clz(((low ^ high) << 16) | 0x8000u);  // 16 when low == high
+  }
+  static int ShiftCount(uint32_t low, uint32_t high, uint32_t width, int prefix);
   struct Shifts {
     int prefix;  // k: leading bits low and high agree on, shifted out
     int middle;  // e3: "low >= Q1 and high < Q3" steps after them
@@ -146,18 +158,22 @@ class ArithCoder {
   // Below the distance come the bits read ahead, then a single 1 that marks their end: with
   // fewer than 16 of them (the most one symbol can take) the marker sits above bit 31, so
   // "refill?" is one test of the low word and no count needs a register.
+  //
+  // The interval is kept as low and its width (high - low + 1) rather than high: narrowing
+  // gives the width as above - below, and every shift doubles it, so the next symbol's width
+  // is one shift away from the shift count instead of two steps after the new low and high.
   static constexpr int kOffsetShift = 48;  // bits 63..48: code - low
   static constexpr int kWindowEnd = 47;    // the marker's place with nothing read ahead
   struct DecodeRegisters {
-    uint32_t low, high;
+    uint32_t low, width;
     uint64_t window;  // code - low, the bits read ahead, the end marker, zeros
   };
   static int BufferedBits(uint64_t window) { return kWindowEnd - std::countr_zero(window); }
   static bool NeedsRefill(uint64_t window) { return static_cast<uint32_t>(window) == 0; }
-  DecodeRegisters LoadRegisters() const { return {low_, high_, window_}; }
+  DecodeRegisters LoadRegisters() const { return {low_, high_ - low_ + 1, window_}; }
   void StoreRegisters(const DecodeRegisters& r) {
     low_ = r.low;
-    high_ = r.high;
+    high_ = r.low + r.width - 1;
     window_ = r.window;
   }
   int DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m);
@@ -273,14 +289,17 @@ inline void AcModel::Update(int s) {
 // f stops inside the prefix, or when the pair of bits after position f is low 1, high 0. Bit
 // 15 after the steps is low's 0 and high's 1 at the first differing place (or, with no
 // place, the last of 16 shifts). Checked against the literal loop for every low <= high.
-inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high) {
-  const int prefix = __builtin_clz(((low ^ high) << 16) | 0x8000u);  // 16 when low == high
-  const uint32_t width = high - low + 1;
+inline int ArithCoder::ShiftCount(uint32_t low, uint32_t high, uint32_t width, int prefix) {
   const int fewest = std::max(0, __builtin_clz(2 * width - 1) - 16);  // width * 2^f > Q1
   // (| of two 0/1 values, not ||: a branch here would be data-dependent)
   const int one_more =
       static_cast<int>(fewest < prefix) | static_cast<int>(((low & ~high) << (fewest + 1)) >> 15 & 1u);
-  const int n = fewest + one_more;
+  return fewest + one_more;
+}
+
+inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high) {
+  const int prefix = CommonPrefix(low, high);
+  const int n = ShiftCount(low, high, high - low + 1, prefix);
   low = (low << n) & 0x7FFFu;
   high = (((high << n) | ((1u << n) - 1)) & 0x7FFFu) | 0x8000u;
   return {prefix, n - prefix};
@@ -318,7 +337,7 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
 [[gnu::always_inline]] inline int ArithCoder::DecodeWith(DecodeRegisters& r, BitReader& in, AcModel& m) {
   if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
   if (NeedsRefill(r.window)) [[unlikely]] r.window = Refill(r.window, in);
-  const uint32_t length = r.high - r.low + 1;
+  const uint32_t length = r.width;
   const uint32_t total = m.total();
   const auto offset = static_cast<uint32_t>(r.window >> kOffsetShift);  // code - low
   if (offset >= length) [[unlikely]] return -1;  // code above high
@@ -329,11 +348,16 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   const uint32_t num = (offset + 1) * total - 1;
   const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
                              : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
-  const uint32_t old_low = r.low;
-  Narrow(r.low, r.high, m, s);
-  r.window -= uint64_t{r.low - old_low} << kOffsetShift;
-  const auto [k, e3] = Renormalise(r.low, r.high);
-  r.window <<= k + e3;
+  // Narrow and renormalise as Narrow and Renormalise do, on low and the width; the steps map
+  // low to (low << n) mod 2^15 and double the width n times.
+  const SymbolBounds b = BoundsOf(length, m, s);
+  const uint32_t low = r.low + b.below;
+  const uint32_t high = r.low + b.above - 1;
+  const uint32_t width = b.above - b.below;
+  const int n = ShiftCount(low, high, width, CommonPrefix(low, high));
+  r.low = (low << n) & 0x7FFFu;
+  r.width = width << n;
+  r.window = (r.window - (uint64_t{b.below} << kOffsetShift)) << n;
   m.Update(s);
   return s;
 }
