@@ -14,21 +14,20 @@ void AcModel::Reset(int symbols, bool adaptive) {
   const bool tabled = symbols >= 1 && symbols <= static_cast<int>(kAcMaxFrequency);
   inverse_ = tabled ? TotalInverse(static_cast<uint32_t>(symbols)) : 0;
   if (!adaptive) return;
-  // n + 1 entries, plus one vector of slack: Update adds in whole 8-entry vectors.
-  cum_.assign(static_cast<size_t>(symbols) + 1 + kCumSlack, 0);
-  for (int j = 0; j <= symbols; ++j) cum_[static_cast<size_t>(j)] = static_cast<uint16_t>(symbols - j);
+  freq_.assign(static_cast<size_t>(symbols), 1);
+  total_ = static_cast<uint32_t>(symbols);
+  cum_last_ = static_cast<uint32_t>(symbols - last_);
 }
 
 void AcModel::Halve() {
-  // freq[j] = cum[j] - cum[j+1] becomes (freq[j] + 1) / 2; rebuild from the bottom up.
-  uint16_t* cum = cum_.data();
-  uint32_t old_below = 0;  // old cum[j+1]
-  uint32_t new_below = 0;  // new cum[j+1]
+  // freq[j] becomes (freq[j] + 1) / 2; the total and cum[last] follow.
+  total_ = 0;
+  cum_last_ = 0;
   for (int j = n_ - 1; j >= 0; --j) {
-    const uint32_t old_here = cum[j];
-    new_below += (old_here - old_below + 1) / 2;
-    old_below = old_here;
-    cum[j] = static_cast<uint16_t>(new_below);
+    uint16_t& f = freq_[static_cast<size_t>(j)];
+    f = static_cast<uint16_t>((f + 1) / 2);
+    total_ += f;
+    if (j == last_) cum_last_ = total_;
   }
 }
 

@@ -50,36 +50,52 @@ inline uint32_t DivideByTotal(uint32_t a, uint64_t inverse) {
   return static_cast<uint32_t>((a * inverse) >> kInverseShift);
 }
 
-// A model of n symbols. Adaptive models keep cum[0..n] (the frequencies are the differences);
-// non-adaptive models are the uniform distribution (§6.4: intra models are rebuilt uniform at
-// every intra plane and never updated), cum[j] = n - j, stored implicitly.
+// A model of n symbols. Adaptive models keep the frequencies, their total and the cumulative
+// count at the last symbol coded; non-adaptive models are the uniform distribution (§6.4:
+// intra models are rebuilt uniform at every intra plane and never updated), cum[j] = n - j,
+// stored implicitly.
+//
+// Why frequencies and not the cumulative array: counting s adds 1 to cum[0..s], half the model
+// for the zero residual of a symmetric range, while with frequencies it adds 1 to freq[s] and
+// the total. The search walks from the last symbol anyway, so it rebuilds the cumulative
+// counts it passes from the one it starts at, and hands the two around s to the coder.
 class AcModel {
  public:
+  // cum[s] and cum[s+1] of one symbol: its part of the total is [below, above).
+  struct CumRange {
+    uint32_t above;
+    uint32_t below;
+  };
+
   void Reset(int symbols, bool adaptive);
   int size() const { return n_; }
   bool adaptive() const { return adaptive_; }
-  uint32_t total() const { return adaptive_ ? cum_[0] : static_cast<uint32_t>(n_); }
+  uint32_t total() const { return adaptive_ ? total_ : static_cast<uint32_t>(n_); }
   // TotalInverse(total()), kept current by Reset and Update: the table is 128 KB, and looking
   // it up when the model changes keeps that load off the next symbol's critical path.
   uint64_t total_inverse() const { return inverse_; }
-  uint32_t cum(int s) const { return adaptive_ ? cum_[static_cast<size_t>(s)] : static_cast<uint32_t>(n_ - s); }
+  uint32_t frequency(int s) const { return adaptive_ ? freq_[static_cast<size_t>(s)] : 1u; }
+  // cum[s] and cum[s+1]: adaptive models walk from the last symbol, |s - last| steps.
+  CumRange Range(int s) const;
+  uint32_t cum(int s) const { return s == n_ ? 0u : Range(s).above; }  // 0 <= s <= n
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
   // The same for c = floor(num / length), without the division: c >= cum[j] exactly when
-  // num >= cum[j] * length (all below 2^30).
-  int FindSymbolScaled(uint32_t num, uint32_t length) const;
+  // num >= cum[j] * length (all below 2^30). Adaptive models only; `range` gets Range(s).
+  int FindSymbolScaled(uint32_t num, uint32_t length, CumRange& range) const;
   // Halve when the total has reached 16383, then count s once more (§6.2). No-op if not
-  // adaptive. (One-symbol models are never updated by the coder: their counts are unobservable.)
-  void Update(int s);
-  // freq[s] (for tests).
-  uint32_t frequency(int s) const { return cum(s) - cum(s + 1); }
+  // adaptive. (One-symbol models are never updated by the coder: their counts are
+  // unobservable.) `range` must be Range(s), which the coder has at hand.
+  void Update(int s, CumRange range);
+  void Update(int s) { Update(s, Range(s)); }
 
  private:
   void Halve();
-  static constexpr size_t kCumSlack = 8;
-  std::vector<uint16_t> cum_;  // n + 1 entries (and kCumSlack unused ones) when adaptive
+  std::vector<uint16_t> freq_;  // n entries when adaptive, each >= 1
+  uint32_t total_ = 0;          // their sum, cum[0]
+  uint32_t cum_last_ = 0;       // cum[last_]
   int n_ = 0;
-  int last_ = 0;  // the last symbol coded (a search hint)
+  int last_ = 0;  // the last symbol coded: where the search starts
   uint64_t inverse_ = 0;
   bool adaptive_ = false;
 };
@@ -130,12 +146,11 @@ class ArithCoder {
     uint32_t below;  // floor(width * cum[s+1] / total)
     uint32_t above;  // floor(width * cum[s] / total)
   };
-  static SymbolBounds BoundsOf(uint32_t width, const AcModel& m, int s) {
-    const uint64_t inverse = m.total_inverse();
-    return {DivideByTotal(width * m.cum(s + 1), inverse), DivideByTotal(width * m.cum(s), inverse)};
+  static SymbolBounds BoundsOf(uint32_t width, AcModel::CumRange range, uint64_t inverse) {
+    return {DivideByTotal(width * range.below, inverse), DivideByTotal(width * range.above, inverse)};
   }
-  static void Narrow(uint32_t& low, uint32_t& high, const AcModel& m, int s) {
-    const SymbolBounds b = BoundsOf(high - low + 1, m, s);
+  static void Narrow(uint32_t& low, uint32_t& high, AcModel::CumRange range, uint64_t inverse) {
+    const SymbolBounds b = BoundsOf(high - low + 1, range, inverse);
     high = low - 1 + b.above;
     low = low + b.below;
   }
@@ -222,56 +237,55 @@ class ArithCoder {
 
 inline int AcModel::FindSymbol(uint32_t c) const {
   if (!adaptive_) return n_ - 1 - static_cast<int>(c);  // cum[k] = n - k <= c  <=>  k >= n - c
-  return FindSymbolScaled(c, 1);
+  CumRange unused;
+  return FindSymbolScaled(c, 1, unused);
 }
 
-inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length) const {
-  const uint16_t* cum = cum_.data();
+inline AcModel::CumRange AcModel::Range(int s) const {
+  if (!adaptive_) return {static_cast<uint32_t>(n_ - s), static_cast<uint32_t>(n_ - s - 1)};
+  const uint16_t* freq = freq_.data();
+  uint32_t above = cum_last_;  // cum[j]
+  int j = last_;
+  for (; j > s; --j) above += freq[j - 1];
+  for (; j < s; ++j) above -= freq[j];
+  return {above, above - freq[s]};
+}
+
+inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length, CumRange& range) const {
+  const uint16_t* freq = freq_.data();
   // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
   // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks.
   int s = last_;
-  if (num >= cum[s] * length) {
+  uint32_t above = cum_last_;  // cum[s]
+  uint32_t below;              // cum[s+1]
+  if (num >= above * length) {
     do {
+      below = above;
       --s;
-    } while (num >= cum[s] * length);
+      above += freq[s];
+    } while (num >= above * length);
   } else {
-    while (cum[s + 1] * length > num) ++s;
+    below = above - freq[s];
+    while (below * length > num) {
+      ++s;
+      above = below;
+      below -= freq[s];
+    }
   }
+  range = {above, below};
   return s;
 }
 
-// Counting s adds 1 to cum[0..s], about half the model for the zero residual of a symmetric
-// range; eight entries at a time (GCC/Clang vector extension: SSE2 on x86-64, NEON on arm64),
-// the last vector masked, halves the decoder's time in this loop.
-namespace detail {
-using U16x8 = uint16_t __attribute__((vector_size(16)));
-// kLeadingOnes[k]: lanes 0..k-1 are 1.
-alignas(16) inline constexpr uint16_t kLeadingOnes[8][8] = {
-    {0, 0, 0, 0, 0, 0, 0, 0}, {1, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 0, 0, 0, 0, 0},
-    {1, 1, 1, 1, 0, 0, 0, 0}, {1, 1, 1, 1, 1, 0, 0, 0}, {1, 1, 1, 1, 1, 1, 0, 0}, {1, 1, 1, 1, 1, 1, 1, 0}};
-inline void AddOneToPrefix(uint16_t* cum, int count) {
-  U16x8 v;
-  for (; count >= 8; count -= 8, cum += 8) {
-    __builtin_memcpy(&v, cum, sizeof v);
-    v += 1;
-    __builtin_memcpy(cum, &v, sizeof v);
-  }
-  if (count > 0) {
-    U16x8 ones;
-    __builtin_memcpy(&ones, kLeadingOnes[count], sizeof ones);
-    __builtin_memcpy(&v, cum, sizeof v);
-    v += ones;
-    __builtin_memcpy(cum, &v, sizeof v);
-  }
-}
-}  // namespace detail
-
-inline void AcModel::Update(int s) {
+inline void AcModel::Update(int s, CumRange range) {
   if (!adaptive_) return;
-  uint16_t* cum = cum_.data();
-  if (cum[0] == kAcMaxFrequency) [[unlikely]] Halve();
-  detail::AddOneToPrefix(cum, s + 1);  // entries past n are slack (kCumSlack)
-  inverse_ = TotalInverse(cum[0]);
+  if (total_ == kAcMaxFrequency) [[unlikely]] {
+    Halve();
+    range = Range(s);
+  }
+  ++freq_[static_cast<size_t>(s)];  // cum[0..s] grow by one, the rest stay
+  ++total_;
+  inverse_ = TotalInverse(total_);
+  cum_last_ = range.above + 1;
   last_ = s;
 }
 
@@ -307,7 +321,8 @@ inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high)
 
 inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
   if (m.size() <= 1) return;  // a one-symbol model owns the whole interval: nothing changes
-  Narrow(low_, high_, m, s);
+  const AcModel::CumRange range = m.Range(s);
+  Narrow(low_, high_, range, m.total_inverse());
   const uint32_t narrowed_low = low_;
   const Shifts shifts = Renormalise(low_, high_);
   if (const int k = shifts.prefix; k > 0) {
@@ -319,7 +334,7 @@ inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
     EmitBits(out, prefix & ((1u << (k - 1)) - 1), k - 1);
   }
   pending_ += static_cast<uint32_t>(shifts.middle);
-  m.Update(s);
+  m.Update(s, range);
 }
 
 inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
@@ -346,11 +361,17 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   // division gives it exactly (an integer quotient is exact, any other lies at least
   // 1/length below the next integer, far more than the rounding error).
   const uint32_t num = (offset + 1) * total - 1;
-  const int s = m.adaptive() ? m.FindSymbolScaled(num, length)
-                             : m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
+  AcModel::CumRange range;
+  int s;
+  if (m.adaptive()) {
+    s = m.FindSymbolScaled(num, length, range);
+  } else {
+    s = m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
+    range = m.Range(s);
+  }
   // Narrow and renormalise as Narrow and Renormalise do, on low and the width; the steps map
   // low to (low << n) mod 2^15 and double the width n times.
-  const SymbolBounds b = BoundsOf(length, m, s);
+  const SymbolBounds b = BoundsOf(length, range, m.total_inverse());
   const uint32_t low = r.low + b.below;
   const uint32_t high = r.low + b.above - 1;
   const uint32_t width = b.above - b.below;
@@ -358,7 +379,7 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   r.low = (low << n) & 0x7FFFu;
   r.width = width << n;
   r.window = (r.window - (uint64_t{b.below} << kOffsetShift)) << n;
-  m.Update(s);
+  m.Update(s, range);
   return s;
 }
 
