@@ -10,6 +10,10 @@ Status ErrorAt(StatusCode code, const ErrorContext& ctx, uint64_t bit, const std
   return {code, std::move(msg)};
 }
 
+Status ReadVisitor::EndsInside(const char* name) const {
+  return ErrorAt(StatusCode::kTruncated, ctx_, in_.position(), std::string("stream ends inside ") + name);
+}
+
 Status WriteVisitor::Bits(int count, int& field, const char* name) {
   if (field < 0 || (count < 31 && field >= (1 << count)))
     return InvalidArgument(std::string("encoder: ") + name + " = " + std::to_string(field) + " does not fit " +

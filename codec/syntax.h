@@ -159,9 +159,8 @@ class ReadVisitor {
     skip_->total = total;
   }
   Status Bits(int count, int& field, const char* name) {
-    const uint64_t at = in_.position();
-    if (in_.remaining() < static_cast<uint64_t>(count))
-      return ErrorAt(StatusCode::kTruncated, ctx_, at, std::string("stream ends inside ") + name);
+    if (in_.remaining() < static_cast<uint64_t>(count)) [[unlikely]]
+      return EndsInside(name);
     field = static_cast<int>(in_.ReadBits(count));
     return Status::Ok();
   }
@@ -193,6 +192,8 @@ class ReadVisitor {
   uint64_t position() const { return in_.position(); }
 
  private:
+  // Out of line, so that Bits stays small enough to inline into every structure's reader.
+  [[gnu::cold, gnu::noinline]] Status EndsInside(const char* name) const;
   BitReader& in_;
   const ErrorContext& ctx_;
   SkipChainProgress* skip_;
