@@ -77,7 +77,7 @@ class AcModel {
   uint32_t frequency(int s) const { return adaptive_ ? freq_[static_cast<size_t>(s)] : 1u; }
   // cum[s] and cum[s+1]: adaptive models walk from the last symbol, |s - last| steps.
   CumRange Range(int s) const;
-  uint32_t cum(int s) const { return s == n_ ? 0u : Range(s).above; }  // 0 <= s <= n
+  uint32_t cum(int s) const { return s == n_ ? 0u : Range(s).above; }  // 0 <= s <= n (for tests)
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
   // The same for c = floor(num / length), without the division: c >= cum[j] exactly when
@@ -149,10 +149,12 @@ class ArithCoder {
   static SymbolBounds BoundsOf(uint32_t width, AcModel::CumRange range, uint64_t inverse) {
     return {DivideByTotal(width * range.below, inverse), DivideByTotal(width * range.above, inverse)};
   }
-  static void Narrow(uint32_t& low, uint32_t& high, AcModel::CumRange range, uint64_t inverse) {
-    const SymbolBounds b = BoundsOf(high - low + 1, range, inverse);
+  // Narrows [low, high], `width` = high - low + 1 wide, to symbol s; returns the new width.
+  static uint32_t Narrow(uint32_t& low, uint32_t& high, uint32_t width, AcModel::CumRange range, uint64_t inverse) {
+    const SymbolBounds b = BoundsOf(width, range, inverse);
     high = low - 1 + b.above;
     low = low + b.below;
+    return b.above - b.below;
   }
   static int CommonPrefix(uint32_t low, uint32_t high) {
     return __builtin_clz(((low ^ high) << 16) | 0x8000u);  // 16 when low == high
@@ -322,7 +324,7 @@ inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high)
 inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
   if (m.size() <= 1) return;  // a one-symbol model owns the whole interval: nothing changes
   const AcModel::CumRange range = m.Range(s);
-  Narrow(low_, high_, range, m.total_inverse());
+  Narrow(low_, high_, high_ - low_ + 1, range, m.total_inverse());
   const uint32_t narrowed_low = low_;
   const Shifts shifts = Renormalise(low_, high_);
   if (const int k = shifts.prefix; k > 0) {
@@ -369,16 +371,14 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
     s = m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
     range = m.Range(s);
   }
-  // Narrow and renormalise as Narrow and Renormalise do, on low and the width; the steps map
-  // low to (low << n) mod 2^15 and double the width n times.
-  const SymbolBounds b = BoundsOf(length, range, m.total_inverse());
-  const uint32_t low = r.low + b.below;
-  const uint32_t high = r.low + b.above - 1;
-  const uint32_t width = b.above - b.below;
+  // Renormalise as Renormalise does, on low and the width: the steps map low to
+  // (low << n) mod 2^15 and double the width n times; the code value keeps its distance.
+  uint32_t low = r.low, high = 0;
+  const uint32_t width = Narrow(low, high, length, range, m.total_inverse());
   const int n = ShiftCount(low, high, width, CommonPrefix(low, high));
+  r.window = (r.window - (uint64_t{low - r.low} << kOffsetShift)) << n;
   r.low = (low << n) & 0x7FFFu;
   r.width = width << n;
-  r.window = (r.window - (uint64_t{b.below} << kOffsetShift)) << n;
   m.Update(s, range);
   return s;
 }
