@@ -122,11 +122,11 @@ class ArithCoder {
   // Decodes one symbol and adapts m if adaptive. Returns -1 if the code value left the model
   // (impossible for any bit sequence with a well-formed state; kept as a guard).
   int DecodeSymbol(BitReader& in, AcModel& m);
-  // A whole low-level segment: decodes models[which[i]] into out[which[i]] for every i, with
-  // the coder registers held in locals across symbols (the decoder's hot loop). Returns the
-  // index i whose symbol left its model, or -1 when all decoded.
-  template <class Models, class Out>
-  int DecodeSymbols(BitReader& in, Models& models, std::span<const uint8_t> which, Out& out);
+  // A whole low-level segment: decodes one symbol with each of `models` in order and hands it
+  // to put(i, symbol), with the coder registers held in locals across symbols (the decoder's
+  // hot loop). Returns the index i whose symbol left its model, or -1 when all decoded.
+  template <class Put>
+  int DecodeSymbols(BitReader& in, std::span<AcModel> models, Put&& put);
 
   // --- segment end --------------------------------------------------------------------
   // Flush (§6.5); returns the number of zeros after the segment's last 1 (the zero run the
@@ -419,16 +419,16 @@ inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
   return s;
 }
 
-template <class Models, class Out>
-int ArithCoder::DecodeSymbols(BitReader& in, Models& models, std::span<const uint8_t> which, Out& out) {
+template <class Put>
+int ArithCoder::DecodeSymbols(BitReader& in, std::span<AcModel> models, Put&& put) {
   DecodeRegisters r = LoadRegisters();
-  for (size_t i = 0; i < which.size(); ++i) {
-    const int s = DecodeWith(r, in, models[which[i]]);
+  for (size_t i = 0; i < models.size(); ++i) {
+    const int s = DecodeWith(r, in, models[i]);
     if (s < 0) [[unlikely]] {
       StoreRegisters(r);
       return static_cast<int>(i);
     }
-    out[which[i]] = s;
+    put(i, s);
   }
   StoreRegisters(r);
   return -1;

@@ -11,10 +11,12 @@ std::string SymbolName(int what) {
 }  // namespace
 
 void CodingModels::ResetForIntraPlane(const FapMask& mask, const RangeState& ranges) {
+  size_t i = 0;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!mask.test(static_cast<size_t>(fap - 1))) continue;
-    intra[static_cast<size_t>(fap)].Reset(ranges.intra(fap).size(), /*adaptive=*/false);
-    pred[static_cast<size_t>(fap)].Reset(ranges.pred(fap).size(), /*adaptive=*/true);
+    low_intra[i].Reset(ranges.intra(fap).size(), /*adaptive=*/false);
+    low_pred[i].Reset(ranges.pred(fap).size(), /*adaptive=*/true);
+    ++i;
   }
   const int bound = ranges.high_level_bound();
   for (int k = 0; k < kNumHighLevel; ++k) {

@@ -15,9 +15,11 @@
 namespace fba::codec {
 
 // One intra (uniform, fixed) and one P (adaptive) model per masked FAP and per high-level value.
+// The low-level models are in coding order, [i] for the i-th masked FAP, so the decoder's
+// symbol loop walks them in memory order instead of looking each one up.
 struct CodingModels {
-  std::array<AcModel, kNumFaps + 1> intra;  // [FAP number]
-  std::array<AcModel, kNumFaps + 1> pred;
+  std::array<AcModel, kNumFaps + 1> low_intra;  // [i]: the i-th masked FAP 3..68
+  std::array<AcModel, kNumFaps + 1> low_pred;
   std::array<AcModel, kNumHighLevel> high_intra;
   std::array<AcModel, kNumHighLevel> high_pred;
 
@@ -38,10 +40,10 @@ class AcWriteVisitor {
   void BeginSegment() { coder_.StartEncoding(); }
   // `what`: FAP number (3..68) or -1 - k for high-level value k.
   Status Symbol(AcModel& m, int& s, int what);
-  // Twin of AcReadVisitor::Symbols: symbols[which[i]] with models[which[i]], in order.
-  template <class Models, class Out>
-  Status Symbols(Models& models, std::span<const uint8_t> which, Out& symbols) {
-    for (const uint8_t index : which) FBA_RETURN_IF_ERROR(Symbol(models[index], symbols[index], index));
+  // Twin of AcReadVisitor::Symbols: symbols[which[i]] with models[i], in order.
+  template <class Out>
+  Status Symbols(std::span<AcModel> models, std::span<const uint8_t> which, Out& symbols) {
+    for (size_t i = 0; i < which.size(); ++i) FBA_RETURN_IF_ERROR(Symbol(models[i], symbols[which[i]], which[i]));
     return Status::Ok();
   }
   Status EndSegment() {
@@ -72,9 +74,10 @@ class AcReadVisitor {
     if (s < 0) return SymbolError(what);
     return Status::Ok();
   }
-  template <class Models, class Out>
-  Status Symbols(Models& models, std::span<const uint8_t> which, Out& symbols) {
-    const int failed = coder_.DecodeSymbols(in_, models, which, symbols);
+  template <class Out>
+  Status Symbols(std::span<AcModel> models, std::span<const uint8_t> which, Out& symbols) {
+    const int failed =
+        coder_.DecodeSymbols(in_, models.first(which.size()), [&](size_t i, int s) { symbols[which[i]] = s; });
     if (failed >= 0) return SymbolError(which[static_cast<size_t>(failed)]);
     return Status::Ok();
   }
@@ -111,7 +114,7 @@ Status VisitPlaneData(V& v, const FapMask& mask, std::span<const uint8_t> active
     FBA_RETURN_IF_ERROR(v.Bits(1, s.flags.expression_def, "expression_def"));
   }
   // The low-level segment is always present, even when empty (then it is just "01").
-  auto& low = intra ? models.intra : models.pred;
+  auto& low = intra ? models.low_intra : models.low_pred;
   v.BeginSegment();
   FBA_RETURN_IF_ERROR(v.Symbols(low, active_low_faps, s.low));
   return v.EndSegment();

@@ -365,11 +365,11 @@ TEST(ArithCoder, DecoderAgreesWithBitByBitReferenceOnAnyBits) {
       dec.StartDecoding(in, rewind);
       ref.StartSegment();
       std::vector<int> got(models.size(), -1);
-      if (rng() % 2) {  // the plane decoder's batch path
+      if (rng() % 2) {  // the plane decoder's batch path: each model once, in order
         std::vector<int> expected(models.size(), -1);
-        for (const uint8_t w : which) expected[w] = ref.Symbol(ref_models[w]);
-        ASSERT_EQ(dec.DecodeSymbols(in, models, which, got), -1);
-        for (const uint8_t w : which) ASSERT_EQ(got[w], expected[w]) << "model " << int{w};
+        for (size_t m = 0; m < models.size(); ++m) expected[m] = ref.Symbol(ref_models[m]);
+        ASSERT_EQ(dec.DecodeSymbols(in, models, [&](size_t m, int s) { got[m] = s; }), -1);
+        for (size_t m = 0; m < models.size(); ++m) ASSERT_EQ(got[m], expected[m]) << "model " << m;
       } else {
         for (size_t i = 0; i < which.size(); ++i)
           ASSERT_EQ(dec.DecodeSymbol(in, models[which[i]]), ref.Symbol(ref_models[which[i]])) << "symbol " << i;
