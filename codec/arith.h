@@ -146,8 +146,15 @@ class ArithCoder {
     uint32_t below;  // floor(width * cum[s+1] / total)
     uint32_t above;  // floor(width * cum[s] / total)
   };
+  // floor(width * cum / total) as (cum * inverse) * width, the same product (below 2^61, see
+  // kInverseShift): cum * inverse does not wait for the width. The empty asm keeps the compiler
+  // from folding width * cum back in, which it would share with the search's cum * length and
+  // so carry an extra count through every step of the walk.
   static SymbolBounds BoundsOf(uint32_t width, AcModel::CumRange range, uint64_t inverse) {
-    return {DivideByTotal(width * range.below, inverse), DivideByTotal(width * range.above, inverse)};
+    uint64_t below = range.below * inverse, above = range.above * inverse;
+    asm("" : "+r"(below), "+r"(above));
+    return {static_cast<uint32_t>((below * width) >> kInverseShift),
+            static_cast<uint32_t>((above * width) >> kInverseShift)};
   }
   // Narrows [low, high], `width` = high - low + 1 wide, to symbol s; returns the new width.
   static uint32_t Narrow(uint32_t& low, uint32_t& high, uint32_t width, AcModel::CumRange range, uint64_t inverse) {
@@ -254,28 +261,30 @@ inline AcModel::CumRange AcModel::Range(int s) const {
 }
 
 inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length, CumRange& range) const {
-  const uint16_t* freq = freq_.data();
   // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
-  // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks.
-  int s = last_;
+  // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks. Each
+  // step keeps only one count and a pointer (the other count follows after the walk): at fine
+  // quantisers the walk is a third of the decoder's instructions.
+  const uint16_t* const freq = freq_.data();
+  const uint16_t* at = freq + last_;
   uint32_t above = cum_last_;  // cum[s]
   uint32_t below;              // cum[s+1]
-  if (num >= above * length) {
-    do {
-      below = above;
-      --s;
-      above += freq[s];
-    } while (num >= above * length);
+  if (num >= above * length) {  // the symbol lies below: cum grows towards 0
+    do above += *--at;
+    while (num >= above * length);
+    asm("" : "+r"(at));  // (so that the compiler does not carry the other count through the walk)
+    below = above - *at;
   } else {
-    below = above - freq[s];
-    while (below * length > num) {
-      ++s;
-      above = below;
-      below -= freq[s];
+    below = above - *at;
+    if (below * length > num) {  // the symbol lies above
+      do below -= *++at;
+      while (below * length > num);
+      asm("" : "+r"(at));
+      above = below + *at;
     }
   }
   range = {above, below};
-  return s;
+  return static_cast<int>(at - freq);
 }
 
 inline void AcModel::Update(int s, CumRange range) {

@@ -40,7 +40,8 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
   symbols.flags.viseme_def = frame.viseme.def ? 1 : 0;
   symbols.flags.init_face = frame.expression.init_face ? 1 : 0;
   symbols.flags.expression_def = frame.expression.def ? 1 : 0;
-  for (const uint8_t fap : state.active_low) {
+  for (size_t i = 0; i < state.active_low.size(); ++i) {
+    const uint8_t fap = state.active_low[i];
     // LowLevelToSymbol with the step precomputed; the slow call only to word an error.
     const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
     int32_t& r = state.recon.low[fap];
@@ -48,10 +49,10 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
     const int64_t next = ReconForStep(level, intra, state.step[fap], r);
     if (!range.contains(level) || !FitsInt32(next)) [[unlikely]] {
       const Status st = LowLevelToSymbol(fap, frame.value(fap), intra, state.ranges, state.fap_quant, state.recon,
-                                         symbols.low[fap]);
+                                         symbols.low[i]);
       return wrap(st.ok() ? OutOfRange("internal: fast and slow paths disagree") : st);
     }
-    symbols.low[fap] = static_cast<int>(level - range.min);
+    symbols.low[i] = static_cast<int>(level - range.min);
     r = static_cast<int32_t>(next);
   }
   return Status::Ok();
@@ -65,9 +66,10 @@ Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& stat
         SymbolToHighLevel(k, symbols.high[static_cast<size_t>(k)], intra, bound, state.fap_quant, state.recon));
   }
   // SymbolToLowLevel, inlined over the plane with the steps precomputed (the decoder's hot loop).
-  for (const uint8_t fap : state.active_low) {
+  for (size_t i = 0; i < state.active_low.size(); ++i) {
+    const uint8_t fap = state.active_low[i];
     const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
-    const int64_t level = int64_t{symbols.low[fap]} + range.min;
+    const int64_t level = int64_t{symbols.low[i]} + range.min;
     const int64_t step = state.step[fap];
     int32_t& r = state.recon.low[fap];
     const int64_t next = ReconForStep(level, intra, step, r);

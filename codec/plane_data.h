@@ -40,10 +40,10 @@ class AcWriteVisitor {
   void BeginSegment() { coder_.StartEncoding(); }
   // `what`: FAP number (3..68) or -1 - k for high-level value k.
   Status Symbol(AcModel& m, int& s, int what);
-  // Twin of AcReadVisitor::Symbols: symbols[which[i]] with models[i], in order.
+  // Twin of AcReadVisitor::Symbols: symbols[i] with models[i] for the FAPs `which`, in order.
   template <class Out>
   Status Symbols(std::span<AcModel> models, std::span<const uint8_t> which, Out& symbols) {
-    for (size_t i = 0; i < which.size(); ++i) FBA_RETURN_IF_ERROR(Symbol(models[i], symbols[which[i]], which[i]));
+    for (size_t i = 0; i < which.size(); ++i) FBA_RETURN_IF_ERROR(Symbol(models[i], symbols[i], which[i]));
     return Status::Ok();
   }
   Status EndSegment() {
@@ -76,8 +76,7 @@ class AcReadVisitor {
   }
   template <class Out>
   Status Symbols(std::span<AcModel> models, std::span<const uint8_t> which, Out& symbols) {
-    const int failed =
-        coder_.DecodeSymbols(in_, models.first(which.size()), [&](size_t i, int s) { symbols[which[i]] = s; });
+    const int failed = coder_.DecodeSymbols(in_, models.first(which.size()), [&](size_t i, int s) { symbols[i] = s; });
     if (failed >= 0) return SymbolError(which[static_cast<size_t>(failed)]);
     return Status::Ok();
   }

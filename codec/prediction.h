@@ -3,6 +3,7 @@
 // both update the same reconstruction, so the encoder predicts exactly what the decoder sees.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <climits>
@@ -26,7 +27,7 @@ inline int64_t Quantise(int64_t x, int64_t step) {
   const int64_t level = mag <= half ? 0 : (mag + half) / step;
   return x < 0 ? -level : level;
 }
-inline int64_t Dequantise(int64_t level, int64_t step) { return step == 0 ? level : level * step; }
+inline int64_t Dequantise(int64_t level, int64_t step) { return level * std::max<int64_t>(step, 1); }  // step >= 0
 
 // Step of low-level FAP `fap` (§5.2): QP_i * fap_quant (0 = lossless).
 inline int64_t FapStep(int fap, int fap_quant) { return static_cast<int64_t>(Fap(fap).qp) * fap_quant; }
@@ -89,7 +90,7 @@ int HighLevelAlphabet(int k, bool intra, int bound);
 struct PlaneSymbols {
   std::array<int, kNumHighLevel> high{};
   HighLevelFlags flags;
-  std::array<int, kNumFaps + 1> low{};  // [FAP number]
+  std::array<int, kNumFaps + 1> low{};  // [i]: the i-th masked FAP 3..68, in coding order
 };
 
 // The reconstruction both sides keep (the closed-loop predictor). D holds a FAP's last value
