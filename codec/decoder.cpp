@@ -365,27 +365,33 @@ void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
 }
 
 void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) {
-  const CodingState& st = state_coding_;
+  CodingState& st = state_coding_;
   // D's output: coded FAPs take their reconstruction, the others hold their last value, and
-  // a pair with one side coded copies it to the other (§5.5).
-  for (const uint8_t fap : st.active_low) output_.values[fap - 1u] = st.recon.low[fap];
+  // a pair with one side coded copies it to the other (§5.5). The reconstruction doubles as
+  // the held value: a FAP outside the mask is never predicted from until an intra plane codes
+  // it again, and intra levels are not predicted. So the copy lands there too, and the output
+  // is the reconstruction of FAPs 3..68 as one block.
   out.mirrored.reset();
   if (options_.lr_copy) {
     for (const auto& [from, to] : st.mirror_copies) {
-      output_.values[to - 1u] = output_.values[from - 1u];
+      st.recon.low[to] = st.recon.low[from];
       out.mirrored.set(to - 1u);
     }
   }
   if (st.mask.test(0))
-    output_.viseme = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
-                      OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
+    held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
+                    OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
   if (st.mask.test(1))
-    output_.expression = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
-                          st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
-                          symbols.flags.init_face, symbols.flags.expression_def};
-  output_.mask = st.mask;
-  output_.frame_number = out.plane.frame_index;
-  out.frame = output_;
+    held_expression_ = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
+                        st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
+                        symbols.flags.init_face, symbols.flags.expression_def};
+  FapFrame& frame = out.frame;
+  frame.frame_number = out.plane.frame_index;
+  frame.mask = st.mask;
+  frame.values[0] = frame.values[1] = 0;  // FAPs 1 and 2 are the high-level ones
+  std::copy(st.recon.low.begin() + kFirstLowLevelFap, st.recon.low.end(), frame.values.begin() + kFirstLowLevelFap - 1);
+  frame.viseme = held_viseme_;
+  frame.expression = held_expression_;
 }
 
 DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& options) {

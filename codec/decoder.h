@@ -117,7 +117,8 @@ class StreamDecoder {
   int64_t dropped_warnings_ = 0;
 
   CodingState state_coding_;
-  FapFrame output_;  // D's output values, kept across planes
+  VisemeParams held_viseme_;  // D's output of FAPs 1 and 2, held while they are outside the mask
+  ExpressionParams held_expression_;
   PlaneSymbols symbols_;
 
   // Timing: time = anchor_time_ + (index - anchor_index_) / fps_.
