@@ -10,9 +10,13 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
   mask = h.mask;
   fap_quant = h.fap_quant;
   active_low.clear();
+  low_recon.clear();
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    step[static_cast<size_t>(fap)] = FapStep(fap, fap_quant);
-    if (mask.test(static_cast<size_t>(fap - 1))) active_low.push_back(static_cast<uint8_t>(fap));
+    const int64_t fap_step = FapStep(fap, fap_quant);
+    step[static_cast<size_t>(fap)] = fap_step;
+    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+    active_low.push_back(static_cast<uint8_t>(fap));
+    low_recon.push_back({ranges.intra(fap).min, ranges.pred(fap).min, Dequantise(1, fap_step)});
   }
   mirror_copies.clear();
   for (const auto& pair : LeftRightFapPairs()) {
@@ -65,17 +69,17 @@ Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& stat
     FBA_RETURN_IF_ERROR(
         SymbolToHighLevel(k, symbols.high[static_cast<size_t>(k)], intra, bound, state.fap_quant, state.recon));
   }
-  // SymbolToLowLevel, inlined over the plane with the steps precomputed (the decoder's hot loop).
-  for (size_t i = 0; i < state.active_low.size(); ++i) {
-    const uint8_t fap = state.active_low[i];
-    const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
-    const int64_t level = int64_t{symbols.low[i]} + range.min;
-    const int64_t step = state.step[fap];
-    int32_t& r = state.recon.low[fap];
-    const int64_t next = ReconForStep(level, intra, step, r);
+  // SymbolToLowLevel over the plane, from the per-plane table (the decoder's hot loop).
+  const size_t count = state.active_low.size();
+  const CodingState::LowLevelRecon* slot = state.low_recon.data();
+  const uint8_t* faps = state.active_low.data();
+  int32_t* recon = state.recon.low.data();
+  for (size_t i = 0; i < count; ++i) {
+    const int64_t level = int64_t{symbols.low[i]} + (intra ? slot[i].intra_min : slot[i].pred_min);
+    const int64_t next = (intra ? 0 : int64_t{recon[faps[i]]}) + level * slot[i].scale;
     if (!FitsInt32(next)) [[unlikely]]
-      return ApplyLowLevelLevel(fap, level, intra, state.fap_quant, state.recon);  // its error
-    r = static_cast<int32_t>(next);
+      return ApplyLowLevelLevel(faps[i], level, intra, state.fap_quant, state.recon);  // its error
+    recon[faps[i]] = static_cast<int32_t>(next);
   }
   return Status::Ok();
 }

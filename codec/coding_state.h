@@ -21,6 +21,15 @@ struct CodingState {
   FapMask mask;
   std::vector<uint8_t> active_low;  // masked FAPs 3..68, ascending
   std::array<int64_t, kNumFaps + 1> step{};  // QP_i * fap_quant, [FAP number]
+  // What reconstructing the i-th masked FAP from its symbol takes, in coding order: level =
+  // symbol + min, value = level * scale (plus the prediction in P planes), scale = the step or
+  // 1 when lossless. Set with active_low at each intra plane.
+  struct LowLevelRecon {
+    int32_t intra_min;
+    int32_t pred_min;
+    int64_t scale;
+  };
+  std::vector<LowLevelRecon> low_recon;
   // Left/right pairs with exactly one side masked: {from, to} (D's interpolateLR, §5.5).
   std::vector<std::pair<uint8_t, uint8_t>> mirror_copies;
   int fap_quant = 0;
