@@ -62,13 +62,17 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
   return Status::Ok();
 }
 
-Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
+Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
   const int bound = state.ranges.high_level_bound();
   for (int k = 0; k < kNumHighLevel; ++k) {
     if (!state.mask.test(k <= kVisemeBlend ? 0 : 1)) continue;
     FBA_RETURN_IF_ERROR(
         SymbolToHighLevel(k, symbols.high[static_cast<size_t>(k)], intra, bound, state.fap_quant, state.recon));
   }
+  return Status::Ok();
+}
+
+Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
   // SymbolToLowLevel over the plane, from the per-plane table (the decoder's hot loop).
   const size_t count = state.active_low.size();
   const CodingState::LowLevelRecon* slot = state.low_recon.data();
@@ -77,8 +81,15 @@ Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& stat
   for (size_t i = 0; i < count; ++i) {
     const int64_t level = int64_t{symbols.low[i]} + (intra ? slot[i].intra_min : slot[i].pred_min);
     const int64_t next = (intra ? 0 : int64_t{recon[faps[i]]}) + level * slot[i].scale;
-    if (!FitsInt32(next)) [[unlikely]]
-      return ApplyLowLevelLevel(faps[i], level, intra, state.fap_quant, state.recon);  // its error
+    if (!FitsInt32(next)) [[unlikely]] {
+      const Status error = ApplyLowLevelLevel(faps[i], level, intra, state.fap_quant, state.recon);  // words it
+      // Take the plane's values so far back out. (Only P values can get here: an intra level
+      // times its step stays within 1860 * 512.)
+      if (!intra)
+        for (size_t j = 0; j < i; ++j)
+          recon[faps[j]] = static_cast<int32_t>(recon[faps[j]] - (int64_t{symbols.low[j]} + slot[j].pred_min) * slot[j].scale);
+      return error;
+    }
     recon[faps[i]] = static_cast<int32_t>(next);
   }
   return Status::Ok();

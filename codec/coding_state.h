@@ -48,7 +48,10 @@ struct CodingState {
 // prefixes any error ("frame 12: ...").
 Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, PlaneSymbols& symbols,
                       const std::string& frame_label);
-// Values from decoded symbols (decoder), updating the reconstruction.
-Status SymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
+// Values from decoded symbols (decoder), updating the reconstruction: the high-level ones,
+// then the low-level ones. The low-level step is all or nothing: a value that leaves the
+// 32-bit range leaves the reconstruction (which is also the held output) as it was.
+Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
+Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
 
 }  // namespace fba::codec

@@ -320,10 +320,13 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
                                  state_coding_.models, symbols_);
       !st.ok())
     return Fail(std::move(st), plane_start);
-  if (Status st = SymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
+  // Every check before the low-level values: once in, they are also the held output.
+  if (Status st = HighLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
     return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
   if (const auto bad = SelectOutOfRange(state_coding_))
     return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start, *bad), plane_start);
+  if (Status st = LowLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
+    return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
 
   pos_ = r.position();
   info.bits = pos_ - plane_start;

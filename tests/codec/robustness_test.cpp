@@ -296,6 +296,47 @@ TEST(HostileStream, WarningsDoNotGrowWithTheStream) {
   ExpectStreamedEqualsWhole(bytes, Named("w.fba"), {4096});
 }
 
+TEST(HostileStream, PlaneThatLeavesInt32DoesNotReachTheHeldOutput) {
+  // FAPs 3 and 47 at fap_quant 31. Every P plane adds one step (4 * 31) to FAP 3 and 60 steps
+  // (60 * 512 * 31) to FAP 47, which leaves the 32-bit range in P plane 2256 after FAP 3 was
+  // already reconstructed. With resync the next plane is an intra plane without FAP 3: its
+  // held output must be the last good plane's, 2255 steps, not the failed plane's.
+  conformance::RawStream s;
+  codec::PlaneHeader h = conformance::IntraHeader(31, testing::MaskOf({3, 47}));
+  h.face.minmax.present = {true, true, true, true};
+  h.face.minmax.codes[codec::kPredMax][3] = 1;  // P range [0, 1]
+  h.face.minmax.codes[codec::kPredMax][47] = 31;  // P range [0, 60]
+  s.Header(h);
+  codec::AcModel intra = conformance::Uniform(1);
+  s.Segment({{&intra, 0}, {&intra, 0}});
+  codec::AcModel pred3, pred47;
+  pred3.Reset(2, true);
+  pred47.Reset(61, true);
+  const codec::PlaneHeader p;
+  for (int i = 0; i < 2256; ++i) {
+    s.Header(p);
+    s.Segment({{&pred3, 1}, {&pred47, 60}});
+  }
+  s.bits().StuffToByteBoundary();
+  s.bits().PutBits(codec::kPlaneStartCode, 32);
+  s.Header(conformance::IntraHeader(31, testing::MaskOf({47})));
+  s.Segment({{&intra, 0}});
+  const std::vector<uint8_t> bytes = s.Finish();
+
+  const DecodeResult plain = DecodeStream(bytes, Named("o.fba"));
+  ASSERT_EQ(plain.frames.size(), 2256u);  // the intra plane and 2255 P planes
+  EXPECT_NE(plain.error.message().find("FAP 47 (tongue_roll) leaves the 32-bit range"), std::string::npos)
+      << plain.error.message();
+  const int32_t step3 = Fap(3).qp * 31;
+  EXPECT_EQ(plain.frames.back().frame.value(3), 2255 * step3);
+
+  const DecodeResult resynced = DecodeStream(bytes, Named("o.fba", true));
+  ASSERT_TRUE(resynced.error.ok()) << resynced.error.message();
+  ASSERT_EQ(resynced.frames.size(), 2257u);
+  EXPECT_FALSE(resynced.frames.back().frame.has(3));
+  EXPECT_EQ(resynced.frames.back().frame.value(3), 2255 * step3);
+}
+
 // ---- high-level values ----------------------------------------------------------------------
 
 TEST(HostileStream, VisemeNumberDriftingOutOfRangeIsAnError) {
