@@ -94,7 +94,8 @@ struct PlaneSymbols {
 };
 
 // The reconstruction both sides keep (the closed-loop predictor). D holds a FAP's last value
-// while it is outside the mask (§5.5).
+// while it is outside the mask (§5.5); the decoder's is also its output, left/right copies
+// included (see StreamDecoder::FinishFrame).
 struct Reconstruction {
   std::array<int32_t, kNumFaps + 1> low{};  // [FAP number]
   std::array<int, kNumHighLevel> high{};
