@@ -25,7 +25,7 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
     if (left != right)
       mirror_copies.emplace_back(static_cast<uint8_t>(left ? pair[0] : pair[1]), static_cast<uint8_t>(left ? pair[1] : pair[0]));
   }
-  models.ResetForIntraPlane(mask, ranges);
+  models.ResetForIntraPlane(mask, active_low, ranges);
   have_intra = true;
   return reloaded;
 }
@@ -78,8 +78,9 @@ Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingSta
   const CodingState::LowLevelRecon* slot = state.low_recon.data();
   const uint8_t* faps = state.active_low.data();
   int32_t* recon = state.recon.low.data();
+  auto level_of = [&](size_t i) { return int64_t{symbols.low[i]} + (intra ? slot[i].intra_min : slot[i].pred_min); };
   for (size_t i = 0; i < count; ++i) {
-    const int64_t level = int64_t{symbols.low[i]} + (intra ? slot[i].intra_min : slot[i].pred_min);
+    const int64_t level = level_of(i);
     const int64_t next = (intra ? 0 : int64_t{recon[faps[i]]}) + level * slot[i].scale;
     if (!FitsInt32(next)) [[unlikely]] {
       const Status error = ApplyLowLevelLevel(faps[i], level, intra, state.fap_quant, state.recon);  // words it
@@ -87,7 +88,7 @@ Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingSta
       // times its step stays within 1860 * 512.)
       if (!intra)
         for (size_t j = 0; j < i; ++j)
-          recon[faps[j]] = static_cast<int32_t>(recon[faps[j]] - (int64_t{symbols.low[j]} + slot[j].pred_min) * slot[j].scale);
+          recon[faps[j]] = static_cast<int32_t>(recon[faps[j]] - level_of(j) * slot[j].scale);
       return error;
     }
     recon[faps[i]] = static_cast<int32_t>(next);

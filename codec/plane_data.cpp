@@ -10,13 +10,11 @@ std::string SymbolName(int what) {
 
 }  // namespace
 
-void CodingModels::ResetForIntraPlane(const FapMask& mask, const RangeState& ranges) {
-  size_t i = 0;
-  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
-    low_intra[i].Reset(ranges.intra(fap).size(), /*adaptive=*/false);
-    low_pred[i].Reset(ranges.pred(fap).size(), /*adaptive=*/true);
-    ++i;
+void CodingModels::ResetForIntraPlane(const FapMask& mask, std::span<const uint8_t> active_low,
+                                      const RangeState& ranges) {
+  for (size_t i = 0; i < active_low.size(); ++i) {
+    low_intra[i].Reset(ranges.intra(active_low[i]).size(), /*adaptive=*/false);
+    low_pred[i].Reset(ranges.pred(active_low[i]).size(), /*adaptive=*/true);
   }
   const int bound = ranges.high_level_bound();
   for (int k = 0; k < kNumHighLevel; ++k) {

@@ -23,8 +23,9 @@ struct CodingModels {
   std::array<AcModel, kNumHighLevel> high_intra;
   std::array<AcModel, kNumHighLevel> high_pred;
 
-  // §6.4: at every intra plane both sets are rebuilt uniform, only for masked FAPs.
-  void ResetForIntraPlane(const FapMask& mask, const RangeState& ranges);
+  // §6.4: at every intra plane both sets are rebuilt uniform, only for masked FAPs: the
+  // low-level ones for `active_low` (the masked FAPs 3..68 in coding order), in its order.
+  void ResetForIntraPlane(const FapMask& mask, std::span<const uint8_t> active_low, const RangeState& ranges);
 };
 
 // Where an encoded segment ended, for the encoder's read-ahead check (§6.5).
