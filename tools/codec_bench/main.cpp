@@ -9,6 +9,7 @@
 // "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds), files
 // named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
 #include <algorithm>
+#include <cstdint>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -35,18 +36,21 @@ std::vector<int> ParseList(const std::string& s) {
   return out;
 }
 
-// Runs `fn` until at least `min_seconds` have passed; returns calls per second.
+// Runs `fn` until at least `min_seconds` have passed; returns calls per second. The clock is
+// read once per batch of calls, not after each: reading process CPU time is a system call that
+// costs about a microsecond here, a few per cent of decoding a whole ~100-frame stream.
 template <class F>
 double Rate(F&& fn, double min_seconds = 0.5) {
-  int calls = 0;
+  int64_t calls = 0, batch = 1;
   const double start = CpuSeconds();
   double elapsed = 0;
   do {
-    fn();
-    ++calls;
+    for (int64_t i = 0; i < batch; ++i) fn();
+    calls += batch;
     elapsed = CpuSeconds() - start;
+    if (elapsed < min_seconds / 64) batch *= 2;  // batches of at least ~1/64 of the run
   } while (elapsed < min_seconds);
-  return calls / elapsed;
+  return static_cast<double>(calls) / elapsed;
 }
 
 }  // namespace
