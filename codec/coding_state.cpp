@@ -10,13 +10,20 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
   mask = h.mask;
   fap_quant = h.fap_quant;
   active_low.clear();
-  low_recon.clear();
+  mask_runs.clear();
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     const int64_t fap_step = FapStep(fap, fap_quant);
     step[static_cast<size_t>(fap)] = fap_step;
     if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+    const size_t i = active_low.size();
+    low_intra_min[i] = ranges.intra(fap).min;
+    low_pred_min[i] = ranges.pred(fap).min;
+    low_scale[i] = static_cast<int32_t>(Dequantise(1, fap_step));  // QP_i * 31 at most
+    if (!mask_runs.empty() && mask_runs.back().first_fap + mask_runs.back().length == fap)
+      ++mask_runs.back().length;
+    else
+      mask_runs.push_back({static_cast<uint8_t>(fap), static_cast<uint8_t>(i), 1});
     active_low.push_back(static_cast<uint8_t>(fap));
-    low_recon.push_back({ranges.intra(fap).min, ranges.pred(fap).min, Dequantise(1, fap_step)});
   }
   mirror_copies.clear();
   for (const auto& pair : LeftRightFapPairs()) {
@@ -73,27 +80,45 @@ Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingSt
 }
 
 Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
-  // SymbolToLowLevel over the plane, from the per-plane table (the decoder's hot loop).
-  const size_t count = state.active_low.size();
-  const CodingState::LowLevelRecon* slot = state.low_recon.data();
-  const uint8_t* faps = state.active_low.data();
-  int32_t* recon = state.recon.low.data();
-  auto level_of = [&](size_t i) { return int64_t{symbols.low[i]} + (intra ? slot[i].intra_min : slot[i].pred_min); };
-  for (size_t i = 0; i < count; ++i) {
-    const int64_t level = level_of(i);
-    const int64_t next = (intra ? 0 : int64_t{recon[faps[i]]}) + level * slot[i].scale;
-    if (!FitsInt32(next)) [[unlikely]] {
-      const Status error = ApplyLowLevelLevel(faps[i], level, intra, state.fap_quant, state.recon);  // words it
-      // Take the plane's values so far back out. (Only P values can get here: an intra level
-      // times its step stays within 1860 * 512.)
-      if (!intra)
-        for (size_t j = 0; j < i; ++j)
-          recon[faps[j]] = static_cast<int32_t>(recon[faps[j]] - level_of(j) * slot[j].scale);
-      return error;
-    }
-    recon[faps[i]] = static_cast<int32_t>(next);
+  // SymbolToLowLevel over the plane, from the per-plane tables (the decoder's hot loop).
+  const int32_t* const min = intra ? state.low_intra_min.data() : state.low_pred_min.data();
+  const int32_t* const scale = state.low_scale.data();
+  const int* const sym = symbols.low.data();
+  int32_t* const recon = state.recon.low.data();
+  auto delta_of = [&](size_t i) {  // level * scale, within int32 (see CodingState::low_scale)
+    return static_cast<uint32_t>(sym[i] + min[i]) * static_cast<uint32_t>(scale[i]);
+  };
+  if (intra) {  // an intra value is its level times the step: it cannot leave int32
+    for (const CodingState::MaskRun& run : state.mask_runs)
+      for (size_t j = 0; j < run.length; ++j)
+        recon[run.first_fap + j] = static_cast<int32_t>(delta_of(run.first_index + j));
+    return Status::Ok();
   }
-  return Status::Ok();
+  // Prediction plus level * scale, added modulo 2^32; a sum whose sign differs from the signs
+  // of both its terms left int32. The sums go in first and come back out if any did, so the
+  // loop has no branch and vectorises.
+  uint32_t left_int32 = 0;
+  for (const CodingState::MaskRun& run : state.mask_runs) {
+    uint32_t* const r = reinterpret_cast<uint32_t*>(recon + run.first_fap);
+    for (size_t j = 0; j < run.length; ++j) {
+      const uint32_t delta = delta_of(run.first_index + j), sum = r[j] + delta;
+      left_int32 |= (r[j] ^ sum) & (delta ^ sum);
+      r[j] = sum;
+    }
+  }
+  if (left_int32 >> 31 == 0) [[likely]]
+    return Status::Ok();
+  for (const CodingState::MaskRun& run : state.mask_runs) {
+    uint32_t* const r = reinterpret_cast<uint32_t*>(recon + run.first_fap);
+    for (size_t j = 0; j < run.length; ++j) r[j] -= delta_of(run.first_index + j);
+  }
+  for (size_t i = 0; i < state.active_low.size(); ++i) {  // the first value that leaves, to word it
+    const uint8_t fap = state.active_low[i];
+    const int64_t level = int64_t{sym[i]} + min[i];
+    if (!FitsInt32(int64_t{recon[fap]} + level * scale[i]))
+      return ApplyLowLevelLevel(fap, level, intra, state.fap_quant, state.recon);
+  }
+  return OutOfRange("internal: a reconstructed value left int32 but none is found");
 }
 
 }  // namespace fba::codec

@@ -23,13 +23,20 @@ struct CodingState {
   std::array<int64_t, kNumFaps + 1> step{};  // QP_i * fap_quant, [FAP number]
   // What reconstructing the i-th masked FAP from its symbol takes, in coding order: level =
   // symbol + min, value = level * scale (plus the prediction in P planes), scale = the step or
-  // 1 when lossless. Set with active_low at each intra plane.
-  struct LowLevelRecon {
-    int32_t intra_min;
-    int32_t pred_min;
-    int64_t scale;
+  // 1 when lossless. |level * scale| <= 1860 * 512 for any symbol of the range. Set with
+  // active_low at each intra plane.
+  std::array<int32_t, kNumFaps + 1> low_intra_min{};
+  std::array<int32_t, kNumFaps + 1> low_pred_min{};
+  std::array<int32_t, kNumFaps + 1> low_scale{};
+  // The masked FAPs as runs of consecutive numbers (a face mask has a handful): the run's
+  // FAPs first_fap.. are coded as first_index.., so the P-plane reconstruction walks both the
+  // coding-order tables and the reconstruction in memory order, and vectorises.
+  struct MaskRun {
+    uint8_t first_fap;
+    uint8_t first_index;
+    uint8_t length;
   };
-  std::vector<LowLevelRecon> low_recon;
+  std::vector<MaskRun> mask_runs;
   // Left/right pairs with exactly one side masked: {from, to} (D's interpolateLR, §5.5).
   std::vector<std::pair<uint8_t, uint8_t>> mirror_copies;
   int fap_quant = 0;
