@@ -8,15 +8,35 @@ namespace fba::codec {
 // Model
 
 void AcModel::Reset(int symbols, bool adaptive) {
+  if (adaptive) owned_.resize(static_cast<size_t>(symbols));
+  Reset(symbols, adaptive, owned_.data());
+}
+
+void AcModel::Reset(int symbols, bool adaptive, uint16_t* storage) {
   n_ = symbols;
   adaptive_ = adaptive;
   last_ = symbols / 2;  // a search hint only: the middle is the zero residual of symmetric ranges
   const bool tabled = symbols >= 1 && symbols <= static_cast<int>(kAcMaxFrequency);
   inverse_ = tabled ? TotalInverse(static_cast<uint32_t>(symbols)) : 0;
+  freq_ = adaptive ? storage : nullptr;
   if (!adaptive) return;
-  freq_.assign(static_cast<size_t>(symbols), 1);
+  std::fill_n(freq_, symbols, uint16_t{1});
   total_ = static_cast<uint32_t>(symbols);
   cum_last_ = static_cast<uint32_t>(symbols - last_);
+}
+
+AcModel& AcModel::operator=(const AcModel& other) {
+  if (this == &other) return *this;
+  const bool owns = other.freq_ != nullptr && other.freq_ == other.owned_.data();
+  owned_ = owns ? other.owned_ : std::vector<uint16_t>{};
+  freq_ = owns ? owned_.data() : other.freq_;
+  total_ = other.total_;
+  cum_last_ = other.cum_last_;
+  n_ = other.n_;
+  last_ = other.last_;
+  inverse_ = other.inverse_;
+  adaptive_ = other.adaptive_;
+  return *this;
 }
 
 void AcModel::Halve() {
@@ -24,7 +44,7 @@ void AcModel::Halve() {
   total_ = 0;
   cum_last_ = 0;
   for (int j = n_ - 1; j >= 0; --j) {
-    uint16_t& f = freq_[static_cast<size_t>(j)];
+    uint16_t& f = freq_[j];
     f = static_cast<uint16_t>((f + 1) / 2);
     total_ += f;
     if (j == last_) cum_last_ = total_;

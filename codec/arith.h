@@ -67,7 +67,20 @@ class AcModel {
     uint32_t below;
   };
 
+  AcModel() = default;
+  AcModel(const AcModel& other) { *this = other; }
+  AcModel& operator=(const AcModel& other);
+  AcModel(AcModel&&) = default;  // a moved vector keeps its buffer, so the counts stay put
+  AcModel& operator=(AcModel&&) = default;
+
+  // The model keeps its counts in a vector of its own.
   void Reset(int symbols, bool adaptive);
+  // The counts live in `storage` (symbols entries when adaptive), which the caller owns and
+  // keeps alive: CodingModels puts all of a plane's models in one allocation. A copy of such a
+  // model shares the storage until the owner calls Repoint.
+  void Reset(int symbols, bool adaptive, uint16_t* storage);
+  void Repoint(uint16_t* storage) { freq_ = storage; }
+  const uint16_t* counts() const { return freq_; }
   int size() const { return n_; }
   bool adaptive() const { return adaptive_; }
   uint32_t total() const { return adaptive_ ? total_ : static_cast<uint32_t>(n_); }
@@ -91,7 +104,8 @@ class AcModel {
 
  private:
   void Halve();
-  std::vector<uint16_t> freq_;  // n entries when adaptive, each >= 1
+  uint16_t* freq_ = nullptr;        // n entries when adaptive, each >= 1: owned_ or the caller's
+  std::vector<uint16_t> owned_;
   uint32_t total_ = 0;          // their sum, cum[0]
   uint32_t cum_last_ = 0;       // cum[last_]
   int n_ = 0;
@@ -252,7 +266,7 @@ inline int AcModel::FindSymbol(uint32_t c) const {
 
 inline AcModel::CumRange AcModel::Range(int s) const {
   if (!adaptive_) return {static_cast<uint32_t>(n_ - s), static_cast<uint32_t>(n_ - s - 1)};
-  const uint16_t* freq = freq_.data();
+  const uint16_t* freq = freq_;
   uint32_t above = cum_last_;  // cum[j]
   int j = last_;
   for (; j > s; --j) above += freq[j - 1];
@@ -265,7 +279,7 @@ inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length, CumRange& ra
   // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks. Each
   // step keeps only one count and a pointer (the other count follows after the walk): at fine
   // quantisers the walk is a third of the decoder's instructions.
-  const uint16_t* const freq = freq_.data();
+  const uint16_t* const freq = freq_;
   const uint16_t* at = freq + last_;
   uint32_t above = cum_last_;  // cum[s]
   uint32_t below;              // cum[s+1]
@@ -293,7 +307,7 @@ inline void AcModel::Update(int s, CumRange range) {
     Halve();
     range = Range(s);
   }
-  ++freq_[static_cast<size_t>(s)];  // cum[0..s] grow by one, the rest stay
+  ++freq_[s];  // cum[0..s] grow by one, the rest stay
   ++total_;
   inverse_ = TotalInverse(total_);
   cum_last_ = range.above + 1;

@@ -11,6 +11,8 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
   fap_quant = h.fap_quant;
   active_low.clear();
   mask_runs.clear();
+  active_low.reserve(kNumFaps);  // once for the largest mask, not one growth step at a time
+  mask_runs.reserve(kNumFaps / 2);
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     const int64_t fap_step = FapStep(fap, fap_quant);
     step[static_cast<size_t>(fap)] = fap_step;
@@ -26,6 +28,7 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
     active_low.push_back(static_cast<uint8_t>(fap));
   }
   mirror_copies.clear();
+  mirror_copies.reserve(LeftRightFapPairs().size());
   for (const auto& pair : LeftRightFapPairs()) {
     const bool left = mask.test(static_cast<size_t>(pair[0] - 1));
     const bool right = mask.test(static_cast<size_t>(pair[1] - 1));

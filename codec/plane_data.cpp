@@ -12,17 +12,42 @@ std::string SymbolName(int what) {
 
 void CodingModels::ResetForIntraPlane(const FapMask& mask, std::span<const uint8_t> active_low,
                                       const RangeState& ranges) {
-  for (size_t i = 0; i < active_low.size(); ++i) {
-    low_intra[i].Reset(ranges.intra(active_low[i]).size(), /*adaptive=*/false);
-    low_pred[i].Reset(ranges.pred(active_low[i]).size(), /*adaptive=*/true);
-  }
   const int bound = ranges.high_level_bound();
-  for (int k = 0; k < kNumHighLevel; ++k) {
-    const bool masked = mask.test(k <= kVisemeBlend ? 0 : 1);
-    if (!masked) continue;
-    high_intra[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, true, bound), false);
-    high_pred[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, false, bound), true);
+  auto high_masked = [&](int k) { return mask.test(k <= kVisemeBlend ? 0 : 1); };
+  size_t count = 0;
+  for (const uint8_t fap : active_low) count += static_cast<size_t>(ranges.pred(fap).size());
+  for (int k = 0; k < kNumHighLevel; ++k)
+    if (high_masked(k)) count += static_cast<size_t>(HighLevelAlphabet(k, false, bound));
+  counts_.resize(count);
+  uint16_t* next = counts_.data();
+  for (size_t i = 0; i < active_low.size(); ++i) {
+    low_intra[i].Reset(ranges.intra(active_low[i]).size(), /*adaptive=*/false, nullptr);
+    low_pred[i].Reset(ranges.pred(active_low[i]).size(), /*adaptive=*/true, next);
+    next += low_pred[i].size();
   }
+  for (int k = 0; k < kNumHighLevel; ++k) {
+    if (!high_masked(k)) continue;
+    high_intra[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, true, bound), false, nullptr);
+    high_pred[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, false, bound), true, next);
+    next += high_pred[static_cast<size_t>(k)].size();
+  }
+}
+
+CodingModels& CodingModels::operator=(const CodingModels& other) {
+  if (this == &other) return *this;
+  low_intra = other.low_intra;
+  low_pred = other.low_pred;
+  high_intra = other.high_intra;
+  high_pred = other.high_pred;
+  counts_ = other.counts_;
+  const uint16_t* const from = other.counts_.data();
+  const uint16_t* const from_end = from + other.counts_.size();
+  auto repoint = [&](AcModel& m) {
+    if (m.counts() >= from && m.counts() < from_end) m.Repoint(counts_.data() + (m.counts() - from));
+  };
+  for (AcModel& m : low_pred) repoint(m);
+  for (AcModel& m : high_pred) repoint(m);
+  return *this;
 }
 
 Status AcWriteVisitor::Symbol(AcModel& m, int& s, int what) {

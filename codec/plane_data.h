@@ -26,6 +26,17 @@ struct CodingModels {
   // §6.4: at every intra plane both sets are rebuilt uniform, only for masked FAPs: the
   // low-level ones for `active_low` (the masked FAPs 3..68 in coding order), in its order.
   void ResetForIntraPlane(const FapMask& mask, std::span<const uint8_t> active_low, const RangeState& ranges);
+
+  CodingModels() = default;
+  CodingModels(const CodingModels& other) { *this = other; }
+  CodingModels& operator=(const CodingModels& other);  // the copy's models count in its own storage
+  CodingModels(CodingModels&&) = default;
+  CodingModels& operator=(CodingModels&&) = default;
+
+ private:
+  // The counts of every adaptive model, one allocation for the plane (a fresh decoder would
+  // otherwise make one per masked FAP).
+  std::vector<uint16_t> counts_;
 };
 
 // Where an encoded segment ended, for the encoder's read-ahead check (§6.5).

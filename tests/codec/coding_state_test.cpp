@@ -79,3 +79,43 @@ TEST(CodingState, PlaneThatLeavesInt32BelowLeavesEveryValueAsItWas) {
 
 }  // namespace
 }  // namespace fba::codec
+
+namespace fba::codec {
+namespace {
+
+TEST(CodingState, CopiedModelsCountInTheirOwnStorage) {
+  // The encoder saves and restores its state around a trial plane: a copy's adaptive models
+  // must not share counts with the original's.
+  CodingState original;
+  (void)original.ApplyIntraHeader(HeaderFor(testing::MaskOf({3, 4, 1}), 1));
+  AcModel& first = original.models.low_pred[0];
+  const int size = first.size();
+  CodingState copy = original;
+  EXPECT_NE(copy.models.low_pred[0].counts(), first.counts());
+  EXPECT_NE(copy.models.high_pred[0].counts(), original.models.high_pred[0].counts());
+  copy.models.low_pred[0].Update(0);
+  copy.models.high_pred[0].Update(1);
+  EXPECT_EQ(first.frequency(0), 1u);
+  EXPECT_EQ(original.models.high_pred[0].frequency(1), 1u);
+  EXPECT_EQ(copy.models.low_pred[0].frequency(0), 2u);
+  EXPECT_EQ(copy.models.low_pred[0].total(), static_cast<uint32_t>(size) + 1);
+  // Assigning back (as the encoder does after a trial) takes the copy's counts.
+  original = copy;
+  EXPECT_EQ(original.models.low_pred[0].frequency(0), 2u);
+  EXPECT_NE(original.models.low_pred[0].counts(), copy.models.low_pred[0].counts());
+  const CodingState moved = std::move(copy);
+  EXPECT_EQ(moved.models.high_pred[0].frequency(1), 2u);
+}
+
+TEST(AcModelStorage, CopyOfAStandaloneModelOwnsItsCounts) {
+  AcModel a;
+  a.Reset(5, true);
+  AcModel b = a;
+  b.Update(2);
+  EXPECT_NE(a.counts(), b.counts());
+  EXPECT_EQ(a.frequency(2), 1u);
+  EXPECT_EQ(b.frequency(2), 2u);
+}
+
+}  // namespace
+}  // namespace fba::codec
