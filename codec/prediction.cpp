@@ -39,14 +39,16 @@ bool RangeState::BeginIntraPlane(int fap_quant) {
 }
 
 void RangeState::ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant) {
+  std::array<int, kMaxRangeCode + 1> magnitude;  // RangeFromCode for this quantiser, once per code
+  for (int code = 0; code <= kMaxRangeCode; ++code) magnitude[static_cast<size_t>(code)] = RangeFromCode(code, fap_quant);
+  auto code = [&](int set, size_t fap) { return magnitude[sets.codes[static_cast<size_t>(set)][fap] & kMaxRangeCode]; };
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!mask.test(static_cast<size_t>(fap - 1))) continue;
     const size_t f = static_cast<size_t>(fap);
-    auto code = [&](int set) { return RangeFromCode(sets.codes[static_cast<size_t>(set)][f], fap_quant); };
-    if (sets.present[kIntraMax]) intra_[f].max = code(kIntraMax);
-    if (sets.present[kIntraMin]) intra_[f].min = -code(kIntraMin);
-    if (sets.present[kPredMax]) pred_[f].max = code(kPredMax);
-    if (sets.present[kPredMin]) pred_[f].min = -code(kPredMin);
+    if (sets.present[kIntraMax]) intra_[f].max = code(kIntraMax, f);
+    if (sets.present[kIntraMin]) intra_[f].min = -code(kIntraMin, f);
+    if (sets.present[kPredMax]) pred_[f].max = code(kPredMax, f);
+    if (sets.present[kPredMin]) pred_[f].min = -code(kPredMin, f);
   }
 }
 
