@@ -2,6 +2,7 @@
 add_library(fba_codec STATIC
   bit_io.cpp
   arith.cpp
+  arith_dispatch.cpp
   syntax.cpp
   prediction.cpp
   plane_data.cpp

@@ -255,6 +255,14 @@ class ArithCoder {
   uint64_t violation_position_ = 0;
 };
 
+// ArithCoder::DecodeSymbols into symbols[i], in the copy built for this processor (see
+// arith_dispatch.cpp): the decoder's low-level segments go through here.
+int DecodeSymbolsTo(ArithCoder& coder, BitReader& in, std::span<AcModel> models, int* symbols);
+// The copy for the x86-64 baseline, and whether DecodeSymbolsTo runs the other one (tests
+// compare the two).
+int DecodeSymbolsToBaseline(ArithCoder& coder, BitReader& in, std::span<AcModel> models, int* symbols);
+bool DecodeSymbolsToUsesBitManipulation();
+
 // ---------------------------------------------------------------------------------------
 // Hot paths, inline so the plane decoder's symbol loop needs no calls.
 
@@ -443,7 +451,7 @@ inline int ArithCoder::DecodeSymbol(BitReader& in, AcModel& m) {
 }
 
 template <class Put>
-int ArithCoder::DecodeSymbols(BitReader& in, std::span<AcModel> models, Put&& put) {
+[[gnu::always_inline]] inline int ArithCoder::DecodeSymbols(BitReader& in, std::span<AcModel> models, Put&& put) {
   DecodeRegisters r = LoadRegisters();
   for (size_t i = 0; i < models.size(); ++i) {
     const int s = DecodeWith(r, in, models[i]);

@@ -88,7 +88,7 @@ class AcReadVisitor {
   }
   template <class Out>
   Status Symbols(std::span<AcModel> models, std::span<const uint8_t> which, Out& symbols) {
-    const int failed = coder_.DecodeSymbols(in_, models.first(which.size()), [&](size_t i, int s) { symbols[i] = s; });
+    const int failed = DecodeSymbolsTo(coder_, in_, models.first(which.size()), symbols.data());
     if (failed >= 0) return SymbolError(which[static_cast<size_t>(failed)]);
     return Status::Ok();
   }

@@ -320,7 +320,8 @@ void TrainToMaxTotal(AcModel& m, ReferenceModel& ref) {
 
 TEST(ArithCoder, DecoderAgreesWithBitByBitReferenceOnAnyBits) {
   const uint32_t seed = TestSeed();
-  std::printf("arith reference seed: %u (set FBA_TEST_SEED=%u to reproduce)\n", seed, seed);
+  std::printf("arith reference seed: %u (set FBA_TEST_SEED=%u to reproduce); symbol loop: %s\n", seed, seed,
+              DecodeSymbolsToUsesBitManipulation() ? "LZCNT/BMI copy and baseline" : "baseline");
   SCOPED_TRACE("FBA_TEST_SEED=" + std::to_string(seed));
   std::mt19937 rng(seed);
   int most_shifts = 0, stuffing_errors = 0, overruns = 0;
@@ -365,11 +366,15 @@ TEST(ArithCoder, DecoderAgreesWithBitByBitReferenceOnAnyBits) {
       dec.StartDecoding(in, rewind);
       ref.StartSegment();
       std::vector<int> got(models.size(), -1);
-      if (rng() % 2) {  // the plane decoder's batch path: each model once, in order
+      if (const uint32_t path = rng() % 4; path != 0) {  // the batch path: each model once, in order
         std::vector<int> expected(models.size(), -1);
         for (size_t m = 0; m < models.size(); ++m) expected[m] = ref.Symbol(ref_models[m]);
-        ASSERT_EQ(dec.DecodeSymbols(in, models, [&](size_t m, int s) { got[m] = s; }), -1);
-        for (size_t m = 0; m < models.size(); ++m) ASSERT_EQ(got[m], expected[m]) << "model " << m;
+        // Inlined here, and both copies the decoder may run (see arith_dispatch.cpp).
+        const int failed = path == 1   ? dec.DecodeSymbols(in, models, [&](size_t m, int s) { got[m] = s; })
+                           : path == 2 ? DecodeSymbolsTo(dec, in, models, got.data())
+                                       : DecodeSymbolsToBaseline(dec, in, models, got.data());
+        ASSERT_EQ(failed, -1);
+        for (size_t m = 0; m < models.size(); ++m) ASSERT_EQ(got[m], expected[m]) << "model " << m << " path " << path;
       } else {
         for (size_t i = 0; i < which.size(); ++i)
           ASSERT_EQ(dec.DecodeSymbol(in, models[which[i]]), ref.Symbol(ref_models[which[i]])) << "symbol " << i;
