@@ -49,6 +49,18 @@ inline uint64_t TotalInverse(uint32_t total) { return kInverseTable.inverse[tota
 inline uint32_t DivideByTotal(uint32_t a, uint64_t inverse) {
   return static_cast<uint32_t>((a * inverse) >> kInverseShift);
 }
+// floor(width * cum / total) from cum * inverse: the place in an interval `width` wide where a
+// cumulative count falls (see kInverseShift for why the product is exact and fits).
+inline uint32_t ScaledBound(uint64_t cum_times_inverse, uint32_t width) {
+  return static_cast<uint32_t>((cum_times_inverse * width) >> kInverseShift);
+}
+
+// Where symbol s lies in an interval `width` wide, as offsets from its low end (§6.3 steps 1-3:
+// the new low is low + below, the new high low + above - 1).
+struct SymbolBounds {
+  uint32_t below;  // floor(width * cum[s+1] / total)
+  uint32_t above;  // floor(width * cum[s] / total)
+};
 
 // A model of n symbols. Adaptive models keep the frequencies, their total and the cumulative
 // count at the last symbol coded; non-adaptive models are the uniform distribution (§6.4:
@@ -93,9 +105,15 @@ class AcModel {
   uint32_t cum(int s) const { return s == n_ ? 0u : Range(s).above; }  // 0 <= s <= n (for tests)
   // The symbol s with cum[s+1] <= c < cum[s], i.e. (smallest k >= 1 with cum[k] <= c) - 1.
   int FindSymbol(uint32_t c) const;
-  // The same for c = floor(num / length), without the division: c >= cum[j] exactly when
-  // num >= cum[j] * length (all below 2^30). Adaptive models only; `range` gets Range(s).
-  int FindSymbolScaled(uint32_t num, uint32_t length, CumRange& range) const;
+  // The symbol whose bounds in an interval `width` wide hold `offset`, the code value's
+  // distance from low (offset < width). Adaptive models only; `range` gets Range(s) and
+  // `bounds` its bounds.
+  //
+  // This is the symbol of §6.5 step 2, c = floor(((offset + 1) * total - 1) / width) with
+  // cum[s+1] <= c < cum[s], without c: for integers, c >= C exactly when (offset + 1) * total
+  // > width * C, that is when offset >= floor(width * C / total). So the search compares the
+  // offset with the bounds the narrowing needs anyway, and the num product leaves the chain.
+  int FindSymbolAt(uint32_t offset, uint32_t width, CumRange& range, SymbolBounds& bounds) const;
   // Halve when the total has reached 16383, then count s once more (§6.2). No-op if not
   // adaptive. (One-symbol models are never updated by the coder: their counts are
   // unobservable.) `range` must be Range(s), which the coder has at hand.
@@ -153,26 +171,19 @@ class ArithCoder {
   uint64_t DecodePosition() const;
 
  private:
-  // Shared by both directions: where symbol s lies in an interval `width` wide (§6.3 steps
-  // 1-3: the new low is low + below, the new high low + above - 1), then the renormalisation's
-  // shifts (see Renormalise below).
-  struct SymbolBounds {
-    uint32_t below;  // floor(width * cum[s+1] / total)
-    uint32_t above;  // floor(width * cum[s] / total)
-  };
+  // Shared by both directions: where symbol s lies in an interval `width` wide (SymbolBounds),
+  // then the renormalisation's shifts (see Renormalise below).
+  //
   // floor(width * cum / total) as (cum * inverse) * width, the same product (below 2^61, see
   // kInverseShift): cum * inverse does not wait for the width. The empty asm keeps the compiler
-  // from folding width * cum back in, which it would share with the search's cum * length and
-  // so carry an extra count through every step of the walk.
+  // from folding width * cum back in.
   static SymbolBounds BoundsOf(uint32_t width, AcModel::CumRange range, uint64_t inverse) {
     uint64_t below = range.below * inverse, above = range.above * inverse;
     asm("" : "+r"(below), "+r"(above));
-    return {static_cast<uint32_t>((below * width) >> kInverseShift),
-            static_cast<uint32_t>((above * width) >> kInverseShift)};
+    return {ScaledBound(below, width), ScaledBound(above, width)};
   }
-  // Narrows [low, high], `width` = high - low + 1 wide, to symbol s; returns the new width.
-  static uint32_t Narrow(uint32_t& low, uint32_t& high, uint32_t width, AcModel::CumRange range, uint64_t inverse) {
-    const SymbolBounds b = BoundsOf(width, range, inverse);
+  // Narrows [low, high] to a symbol's bounds; returns the new width.
+  static uint32_t Narrow(uint32_t& low, uint32_t& high, SymbolBounds b) {
     high = low - 1 + b.above;
     low = low + b.below;
     return b.above - b.below;
@@ -268,8 +279,9 @@ bool DecodeSymbolsToUsesBitManipulation();
 
 inline int AcModel::FindSymbol(uint32_t c) const {
   if (!adaptive_) return n_ - 1 - static_cast<int>(c);  // cum[k] = n - k <= c  <=>  k >= n - c
-  CumRange unused;
-  return FindSymbolScaled(c, 1, unused);
+  int s = 0;
+  while (Range(s).below > c) ++s;  // cum[n] = 0 ends it (tests only: no need to be quick)
+  return s;
 }
 
 inline AcModel::CumRange AcModel::Range(int s) const {
@@ -282,28 +294,37 @@ inline AcModel::CumRange AcModel::Range(int s) const {
   return {above, above - freq[s]};
 }
 
-inline int AcModel::FindSymbolScaled(uint32_t num, uint32_t length, CumRange& range) const {
+inline int AcModel::FindSymbolAt(uint32_t offset, uint32_t width, CumRange& range, SymbolBounds& bounds) const {
   // Walk from the last symbol: smooth tracks code nearby residuals one after another, so this
-  // usually takes a step or two. cum[0] * length > num and cum[n] = 0 bound both walks. Each
-  // step keeps only one count and a pointer (the other count follows after the walk): at fine
-  // quantisers the walk is a third of the decoder's instructions.
+  // usually takes a step or two. The bounds of cum[0] (= width > offset) and of cum[n] (= 0)
+  // end both walks. The last symbol's two bounds multiply cum * inverse before the width (the
+  // empty asm keeps that order), so only one product waits for the width; a walk multiplies
+  // each count by inverse * width. Each step keeps one count and a pointer.
   const uint16_t* const freq = freq_;
   const uint16_t* at = freq + last_;
   uint32_t above = cum_last_;  // cum[s]
-  uint32_t below;              // cum[s+1]
-  if (num >= above * length) {  // the symbol lies below: cum grows towards 0
-    do above += *--at;
-    while (num >= above * length);
+  uint32_t below = above - *at;  // cum[s+1]
+  uint64_t above_scaled = uint64_t{above} * inverse_, below_scaled = uint64_t{below} * inverse_;
+  asm("" : "+r"(above_scaled), "+r"(below_scaled));
+  bounds = {ScaledBound(below_scaled, width), ScaledBound(above_scaled, width)};
+  if (offset >= bounds.above) {  // the symbol lies below: cum grows towards 0
+    const uint64_t scale = inverse_ * width;
+    do {
+      above += *--at;
+      bounds.above = static_cast<uint32_t>((above * scale) >> kInverseShift);
+    } while (offset >= bounds.above);
     asm("" : "+r"(at));  // (so that the compiler does not carry the other count through the walk)
     below = above - *at;
-  } else {
-    below = above - *at;
-    if (below * length > num) {  // the symbol lies above
-      do below -= *++at;
-      while (below * length > num);
-      asm("" : "+r"(at));
-      above = below + *at;
-    }
+    bounds.below = static_cast<uint32_t>((below * scale) >> kInverseShift);
+  } else if (offset < bounds.below) {  // the symbol lies above
+    const uint64_t scale = inverse_ * width;
+    do {
+      below -= *++at;
+      bounds.below = static_cast<uint32_t>((below * scale) >> kInverseShift);
+    } while (offset < bounds.below);
+    asm("" : "+r"(at));
+    above = below + *at;
+    bounds.above = static_cast<uint32_t>((above * scale) >> kInverseShift);
   }
   range = {above, below};
   return static_cast<int>(at - freq);
@@ -355,7 +376,7 @@ inline ArithCoder::Shifts ArithCoder::Renormalise(uint32_t& low, uint32_t& high)
 inline void ArithCoder::EncodeSymbol(BitWriter& out, AcModel& m, int s) {
   if (m.size() <= 1) return;  // a one-symbol model owns the whole interval: nothing changes
   const AcModel::CumRange range = m.Range(s);
-  Narrow(low_, high_, high_ - low_ + 1, range, m.total_inverse());
+  Narrow(low_, high_, BoundsOf(high_ - low_ + 1, range, m.total_inverse()));
   const uint32_t narrowed_low = low_;
   const Shifts shifts = Renormalise(low_, high_);
   if (const int k = shifts.prefix; k > 0) {
@@ -386,26 +407,26 @@ inline void ArithCoder::EmitBits(BitWriter& out, uint32_t bits, int count) {
   if (m.size() <= 1) return 0;  // the whole interval: nothing is read, nothing changes
   if (NeedsRefill(r.window)) [[unlikely]] r.window = Refill(r.window, in);
   const uint32_t length = r.width;
-  const uint32_t total = m.total();
   const auto offset = static_cast<uint32_t>(r.window >> kOffsetShift);  // code - low
   if (offset >= length) [[unlikely]] return -1;  // code above high
-  // §6.5 step 2: c = floor(num / length), with num < 2^30. Adaptive models search with
-  // num >= cum * length instead (no division); uniform ones need c itself, and a double
-  // division gives it exactly (an integer quotient is exact, any other lies at least
-  // 1/length below the next integer, far more than the rounding error).
-  const uint32_t num = (offset + 1) * total - 1;
   AcModel::CumRange range;
+  SymbolBounds bounds;
   int s;
   if (m.adaptive()) {
-    s = m.FindSymbolScaled(num, length, range);
+    s = m.FindSymbolAt(offset, length, range, bounds);
   } else {
+    // §6.5 step 2: c = floor(num / length), num < 2^30. A double division gives it exactly (an
+    // integer quotient is exact, any other lies at least 1/length below the next integer, far
+    // more than the rounding error).
+    const uint32_t num = (offset + 1) * m.total() - 1;
     s = m.FindSymbol(static_cast<uint32_t>(static_cast<double>(num) / length));
     range = m.Range(s);
+    bounds = BoundsOf(length, range, m.total_inverse());
   }
   // Renormalise as Renormalise does, on low and the width: the steps map low to
   // (low << n) mod 2^15 and double the width n times; the code value keeps its distance.
   uint32_t low = r.low, high = 0;
-  const uint32_t width = Narrow(low, high, length, range, m.total_inverse());
+  const uint32_t width = Narrow(low, high, bounds);
   const int n = ShiftCount(low, high, width, CommonPrefix(low, high));
   r.window = (r.window - (uint64_t{low - r.low} << kOffsetShift)) << n;
   r.low = (low << n) & 0x7FFFu;
