@@ -12,6 +12,14 @@ bool IsSelect(int k) {
 }
 int SelectCount(int k) { return (k == kVisemeSelect1 || k == kVisemeSelect2) ? kNumVisemes : kNumExpressions; }
 
+// RangeFromCode of every code at one quantiser, computed once: it divides by fap_quant, and an
+// intra plane needs it for up to four codes per masked FAP.
+std::array<int, kMaxRangeCode + 1> RangeMagnitudes(int fap_quant) {
+  std::array<int, kMaxRangeCode + 1> magnitude;
+  for (int code = 0; code <= kMaxRangeCode; ++code) magnitude[static_cast<size_t>(code)] = RangeFromCode(code, fap_quant);
+  return magnitude;
+}
+
 }  // namespace
 
 int SmallestRangeCode(int64_t magnitude, int fap_quant) {
@@ -28,10 +36,12 @@ bool RangeState::BeginIntraPlane(int fap_quant) {
   if (fap_quant != 0) high_level_bound_ = HighLevelBound(fap_quant);
   const LevelRange& fap4 = intra_[4];
   if (fap4.min != 0 || fap4.max != 0) return false;
-  const int scaler = RangeScaler(fap_quant);
+  // The defaults are multiples of 60 (checked with the FAP table) up to 1860 (§2.1), so
+  // default / scaler is the magnitude of code default / 60.
+  const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(fap_quant);
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    const int i = Fap(fap).default_intra_range / scaler;
-    const int p = Fap(fap).default_p_range / scaler;
+    const int i = magnitude[static_cast<size_t>(Fap(fap).default_intra_range / kRangeDelta)];
+    const int p = magnitude[static_cast<size_t>(Fap(fap).default_p_range / kRangeDelta)];
     intra_[static_cast<size_t>(fap)] = {-i, i};
     pred_[static_cast<size_t>(fap)] = {-p, p};
   }
@@ -39,8 +49,7 @@ bool RangeState::BeginIntraPlane(int fap_quant) {
 }
 
 void RangeState::ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant) {
-  std::array<int, kMaxRangeCode + 1> magnitude;  // RangeFromCode for this quantiser, once per code
-  for (int code = 0; code <= kMaxRangeCode; ++code) magnitude[static_cast<size_t>(code)] = RangeFromCode(code, fap_quant);
+  const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(fap_quant);
   auto code = [&](int set, size_t fap) { return magnitude[sets.codes[static_cast<size_t>(set)][fap] & kMaxRangeCode]; };
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     if (!mask.test(static_cast<size_t>(fap - 1))) continue;
