@@ -9,15 +9,12 @@
 #include <vector>
 
 #include "codec/arith.h"
+#include "test_seed.h"
 
 namespace fba::codec {
 namespace {
 
-// FBA_TEST_SEED reproduces a failing run; otherwise a fresh seed is drawn and printed.
-uint32_t TestSeed() {
-  if (const char* env = std::getenv("FBA_TEST_SEED")) return static_cast<uint32_t>(std::strtoul(env, nullptr, 10));
-  return std::random_device{}();
-}
+using testing::TestSeed;
 
 struct Segment {
   std::vector<int> sizes;

@@ -9,6 +9,7 @@
 
 #include "codec/coding_state.h"
 #include "codec_test_util.h"
+#include "test_seed.h"
 
 namespace fba::codec {
 namespace {
@@ -33,8 +34,8 @@ TEST(CodingState, MaskRunsFollowConsecutiveFapNumbers) {
 }
 
 TEST(CodingState, PlaneReconstructionMatchesOneFapAtATime) {
-  const uint32_t seed = std::random_device{}();
-  std::printf("coding state seed: %u\n", seed);
+  const uint32_t seed = testing::TestSeed();
+  std::printf("coding state seed: %u (FBA_TEST_SEED=%u reproduces)\n", seed, seed);
   std::mt19937 rng(seed);
   for (int round = 0; round < 200; ++round) {
     FapMask mask;

@@ -5,14 +5,11 @@
 
 #include "codec/prediction.h"
 #include "codec/syntax.h"
+#include "test_seed.h"
 
 namespace fba::codec {
 namespace {
 
-uint32_t Seed() {
-  if (const char* env = std::getenv("FBA_TEST_SEED")) return static_cast<uint32_t>(std::strtoul(env, nullptr, 10));
-  return std::random_device{}();
-}
 
 PlaneHeader RandomHeader(std::mt19937& rng) {
   PlaneHeader h;
@@ -57,7 +54,7 @@ PlaneHeader RandomHeader(std::mt19937& rng) {
 }
 
 TEST(Syntax, RandomPlaneHeadersRoundTrip) {
-  const uint32_t seed = Seed();
+  const uint32_t seed = testing::TestSeed();
   std::printf("syntax round trip seed: %u (FBA_TEST_SEED=%u reproduces)\n", seed, seed);
   SCOPED_TRACE("FBA_TEST_SEED=" + std::to_string(seed));
   std::mt19937 rng(seed);
