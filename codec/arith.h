@@ -46,9 +46,6 @@ struct InverseTable {
 };
 inline constexpr InverseTable kInverseTable{};
 inline uint64_t TotalInverse(uint32_t total) { return kInverseTable.inverse[total]; }
-inline uint32_t DivideByTotal(uint32_t a, uint64_t inverse) {
-  return static_cast<uint32_t>((a * inverse) >> kInverseShift);
-}
 // floor(width * cum / total) from cum * inverse: the place in an interval `width` wide where a
 // cumulative count falls (see kInverseShift for why the product is exact and fits).
 inline uint32_t ScaledBound(uint64_t cum_times_inverse, uint32_t width) {
@@ -307,24 +304,26 @@ inline int AcModel::FindSymbolAt(uint32_t offset, uint32_t width, CumRange& rang
   uint64_t above_scaled = uint64_t{above} * inverse_, below_scaled = uint64_t{below} * inverse_;
   asm("" : "+r"(above_scaled), "+r"(below_scaled));
   bounds = {ScaledBound(below_scaled, width), ScaledBound(above_scaled, width)};
+  // A walk's bound of cum, with scale = inverse * width (computed only when a walk starts).
+  auto walk_bound = [](uint32_t cum, uint64_t scale) { return static_cast<uint32_t>((cum * scale) >> kInverseShift); };
   if (offset >= bounds.above) {  // the symbol lies below: cum grows towards 0
     const uint64_t scale = inverse_ * width;
     do {
       above += *--at;
-      bounds.above = static_cast<uint32_t>((above * scale) >> kInverseShift);
+      bounds.above = walk_bound(above, scale);
     } while (offset >= bounds.above);
     asm("" : "+r"(at));  // (so that the compiler does not carry the other count through the walk)
     below = above - *at;
-    bounds.below = static_cast<uint32_t>((below * scale) >> kInverseShift);
+    bounds.below = walk_bound(below, scale);
   } else if (offset < bounds.below) {  // the symbol lies above
     const uint64_t scale = inverse_ * width;
     do {
       below -= *++at;
-      bounds.below = static_cast<uint32_t>((below * scale) >> kInverseShift);
+      bounds.below = walk_bound(below, scale);
     } while (offset < bounds.below);
     asm("" : "+r"(at));
     above = below + *at;
-    bounds.above = static_cast<uint32_t>((above * scale) >> kInverseShift);
+    bounds.above = walk_bound(above, scale);
   }
   range = {above, below};
   return static_cast<int>(at - freq);
