@@ -78,12 +78,6 @@ TEST(CodingState, PlaneThatLeavesInt32BelowLeavesEveryValueAsItWas) {
   EXPECT_EQ(st.recon.low[5], -7);
 }
 
-}  // namespace
-}  // namespace fba::codec
-
-namespace fba::codec {
-namespace {
-
 TEST(CodingState, CopiedModelsCountInTheirOwnStorage) {
   // The encoder saves and restores its state around a trial plane: a copy's adaptive models
   // must not share counts with the original's.
