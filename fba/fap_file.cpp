@@ -13,11 +13,19 @@
 #include <system_error>
 
 #include "fba/file_io.h"
+#include "fba/text_lines.h"
 
 namespace fba {
 namespace {
 
-constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+using text::IsMaskEntry;
+using text::LooksLikeMaskLine;
+using text::ParseDouble;
+using text::ParseInt64;
+using text::Quote;
+using text::Tokens;
+using text::Trim;
+
 // Greta writes a 69th mask entry (its FAP array has a null FAP 0 and it prints indices
 // 1..69). In the corpus the extra entry is the last one: Greta's eyelid files set entries
 // 19-22 to values 626 626 133 133, which only make sense as FAP 19-22 (top lids, then
@@ -26,128 +34,9 @@ constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr int kGretaMaskEntries = kNumFaps + 1;
 constexpr int kVisemeFields = 4;
 constexpr int kExpressionFields = 6;
-// Beyond this the header is not a frame rate but garbage; MPEG-4's frame_rate field tops
-// out at 255 anyway.
-constexpr double kMaxFps = 1000.0;
-constexpr int64_t kMaxDeclaredFrames = std::numeric_limits<int32_t>::max();
 // A frame needs at least a 68-entry mask line (136 bytes) and a value line; reserving more
 // frames than the text could hold would let a header claim memory.
 constexpr size_t kMinBytesPerFrame = 2 * kNumFaps + 2;
-
-bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && IsBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && IsBlank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// A token as it may appear inside a one-line message: bounded length, no control bytes.
-std::string Quote(std::string_view token) {
-  constexpr size_t kMaxShown = 40;
-  std::string out = "'";
-  for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c >= 0x20 && c < 0x7F) {
-      out += static_cast<char>(c);
-    } else {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  if (token.size() > kMaxShown) out += "...";
-  return out + "'";
-}
-
-// Whitespace-separated tokens of one line, produced one at a time.
-class Tokens {
- public:
-  explicit Tokens(std::string_view line) : rest_(line) {}
-  bool Next(std::string_view& token) {
-    while (!rest_.empty() && IsBlank(rest_.front())) rest_.remove_prefix(1);
-    if (rest_.empty()) return false;
-    size_t n = 0;
-    while (n < rest_.size() && !IsBlank(rest_[n])) ++n;
-    token = rest_.substr(0, n);
-    rest_.remove_prefix(n);
-    return true;
-  }
-  // Counts the remaining tokens without consuming them.
-  int64_t CountRemaining() const {
-    Tokens copy = *this;
-    std::string_view ignored;
-    int64_t n = 0;
-    while (copy.Next(ignored)) ++n;
-    return n;
-  }
-
- private:
-  std::string_view rest_;
-};
-
-// The meaningful lines of the text: comments (first non-blank character '#') and blank lines
-// are skipped. Line ends may be LF, CRLF or a lone CR; numbering counts physical lines.
-class Lines {
- public:
-  explicit Lines(std::string_view text) : text_(text) {}
-  bool Next(std::string_view& line, int64_t& number) {
-    while (pos_ < text_.size()) {
-      const size_t start = pos_;
-      while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
-      std::string_view raw = text_.substr(start, pos_ - start);
-      if (pos_ < text_.size()) {
-        const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
-        pos_ += crlf ? 2 : 1;
-      }
-      ++physical_;
-      raw = Trim(raw);
-      if (raw.empty() || raw.front() == '#') continue;
-      line = raw;
-      number = physical_;
-      return true;
-    }
-    return false;
-  }
-  int64_t physical_lines() const { return physical_; }
-
- private:
-  std::string_view text_;
-  size_t pos_ = 0;
-  int64_t physical_ = 0;
-};
-
-bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {
-  out_of_range = false;
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (end != token.data() + token.size()) return false;
-  if (ec == std::errc::result_out_of_range) out_of_range = true;
-  return ec == std::errc() || out_of_range;
-}
-
-bool ParseDouble(std::string_view token, double& value) {
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
-}
-
-bool IsMaskEntry(std::string_view token) { return token == "0" || token == "1"; }
-
-// A first data line made of 0/1 entries only is a mask line of a headerless file (a header
-// always has a version such as 2.1 and a frame rate). Short such lines are still masks, so
-// that they get the "mask too short" error rather than a confusing header error.
-bool LooksLikeMaskLine(std::string_view line) {
-  Tokens tokens(line);
-  std::string_view token;
-  int64_t n = 0;
-  while (tokens.Next(token)) {
-    if (!IsMaskEntry(token)) return false;
-    ++n;
-  }
-  return n > 4;
-}
 
 struct ValueCounts {
   int low_level = 0;
@@ -161,15 +50,16 @@ struct ValueCounts {
 
 class FapParser {
  public:
-  FapParser(std::string_view text, const FapReadOptions& options) : text_(text), options_(options) {}
+  FapParser(std::string_view text, const FapReadOptions& options)
+      : text_(text), options_(options), diagnostics_(options.source_name, result_.warnings) {}
 
   Result<FapReadResult> Run() {
-    if (!(options_.headerless_fps > 0 && options_.headerless_fps <= kMaxFps)) {
+    if (!(options_.headerless_fps > 0 && options_.headerless_fps <= text::kMaxFps)) {
       return InvalidArgument(options_.source_name + ": headerless frame rate must be in (0, 1000], got " +
                              std::to_string(options_.headerless_fps));
     }
-    if (text_.substr(0, kUtf8Bom.size()) == kUtf8Bom) text_.remove_prefix(kUtf8Bom.size());
-    Lines lines(text_);
+    if (text_.substr(0, text::kUtf8Bom.size()) == text::kUtf8Bom) text_.remove_prefix(text::kUtf8Bom.size());
+    text::Lines lines(text_);
     std::string_view line;
     int64_t number = 0;
     if (!lines.Next(line, number)) {
@@ -207,14 +97,9 @@ class FapParser {
   }
 
  private:
-  std::string Where(int64_t line) const { return options_.source_name + ":" + std::to_string(line) + ": "; }
-  Status Error(int64_t line, const std::string& what) const { return ParseError(Where(line) + what); }
-  void Warn(int64_t line, const std::string& what) { result_.warnings.push_back(Where(line) + what); }
-  void WarnOnce(bool& warned, int64_t line, const std::string& what) {
-    if (warned) return;
-    warned = true;
-    Warn(line, what);
-  }
+  Status Error(int64_t line, const std::string& what) const { return diagnostics_.Error(line, what); }
+  void Warn(int64_t line, const std::string& what) { diagnostics_.Warn(line, what); }
+  void WarnOnce(bool& warned, int64_t line, const std::string& what) { diagnostics_.WarnOnce(warned, line, what); }
 
   void StartHeaderless(int64_t line) {
     result_.headerless = true;
@@ -244,48 +129,17 @@ class FapParser {
   }
 
   Status ParseHeader(std::string_view line, int64_t number) {
-    // version = first token, fps and nframes = last two tokens, name = everything between
-    // (names contain spaces and Windows paths).
-    const std::string header_form = "expected a header 'version name fps nframes', found ";
-    Tokens tokens(line);
-    std::string_view version;
-    if (!tokens.Next(version) || tokens.CountRemaining() < 2) return Error(number, header_form + Quote(line));
-    size_t end = line.size();
-    auto last_token = [&]() {
-      const size_t stop = end;
-      while (end > 0 && !IsBlank(line[end - 1])) --end;
-      std::string_view token = line.substr(end, stop - end);
-      while (end > 0 && IsBlank(line[end - 1])) --end;
-      return token;
-    };
-    const std::string_view frames_token = last_token();
-    const std::string_view fps_token = last_token();
-    const size_t name_begin = static_cast<size_t>(version.data() + version.size() - line.data());
-    const std::string_view name = end > name_begin ? Trim(line.substr(name_begin, end - name_begin)) : "";
-
-    double version_number = 0;
-    if (!ParseDouble(version, version_number)) {
-      return Error(number, "expected a version number such as 2.1 as the first header field, found " + Quote(version));
-    }
-    double fps = 0;
-    if (!ParseDouble(fps_token, fps) || !(fps > 0 && fps <= kMaxFps)) {
-      return Error(number, "expected a frame rate in (0, 1000] as the header's fps, found " + Quote(fps_token));
-    }
-    int64_t declared = 0;
-    bool out_of_range = false;
-    if (!ParseInt64(frames_token, declared, out_of_range) || out_of_range || declared < 0 ||
-        declared > kMaxDeclaredFrames) {
-      return Error(number, "expected a frame count 0.." + std::to_string(kMaxDeclaredFrames) +
-                               " as the header's nframes, found " + Quote(frames_token));
-    }
+    text::TextHeader header;
+    FBA_RETURN_IF_ERROR(text::ParseTextHeader(line, number, diagnostics_, header));
+    const std::string_view version = header.version;
     // 2.0 and 2.1 are what real producers write; 2.2 is what the reference encoder expects.
     if (version != "2.0" && version != "2.1" && version != "2.2") {
       Warn(number, "unknown .fap version " + Quote(version) + " (known: 2.0, 2.1, 2.2); reading it as 2.1");
     }
     result_.track.version = std::string(version);
-    result_.track.name = std::string(name);
-    result_.track.fps = fps;
-    result_.declared_frames = declared;
+    result_.track.name = std::string(header.name);
+    result_.track.fps = header.fps;
+    result_.declared_frames = header.declared_frames;
     return Status::Ok();
   }
 
@@ -450,8 +304,7 @@ class FapParser {
                                      ", found end of file");
     }
     if (!result_.headerless && present != result_.declared_frames) {
-      Warn(header_line_, "header declares " + std::to_string(result_.declared_frames) + " frames, the file has " +
-                             std::to_string(present) + "; keeping the " + std::to_string(present) + " present");
+      Warn(header_line_, text::DeclaredFramesMismatch(result_.declared_frames, present));
     }
     return std::move(result_);
   }
@@ -459,6 +312,7 @@ class FapParser {
   std::string_view text_;
   const FapReadOptions& options_;
   FapReadResult result_;
+  text::Diagnostics diagnostics_;
   int64_t header_line_ = 1;
   bool warned_greta_mask_ = false;
   bool warned_greta_extra_ = false;
@@ -476,11 +330,6 @@ std::string HeaderName(const std::string& name) {
   return std::string(Trim(out));
 }
 
-void AppendInt(std::string& out, int64_t value) {
-  std::array<char, 24> buf{};
-  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
-  out.append(buf.data(), end);
-}
 
 }  // namespace
 
@@ -501,7 +350,7 @@ std::string WriteFapText(const FapTrack& track) {
   const auto fps_end = std::to_chars(buf.data(), buf.data() + buf.size(), track.fps).ptr;
   out.append(buf.data(), fps_end);
   out += ' ';
-  AppendInt(out, static_cast<int64_t>(track.frames.size()));
+  text::AppendInt(out, static_cast<int64_t>(track.frames.size()));
   out += '\n';
   out.reserve(out.size() + track.frames.size() * (2 * kNumFaps + 8 * kNumFaps));
   for (const FapFrame& frame : track.frames) {
@@ -510,24 +359,24 @@ std::string WriteFapText(const FapTrack& track) {
       out += frame.has(fap) ? '1' : '0';
     }
     out += '\n';
-    AppendInt(out, frame.frame_number);
+    text::AppendInt(out, frame.frame_number);
     if (frame.has(1)) {
       for (int v : {frame.viseme.select1, frame.viseme.select2, frame.viseme.blend, frame.viseme.def}) {
         out += ' ';
-        AppendInt(out, v);
+        text::AppendInt(out, v);
       }
     }
     if (frame.has(2)) {
       const ExpressionParams& e = frame.expression;
       for (int v : {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def}) {
         out += ' ';
-        AppendInt(out, v);
+        text::AppendInt(out, v);
       }
     }
     for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
       if (!frame.has(fap)) continue;
       out += ' ';
-      AppendInt(out, frame.value(fap));
+      text::AppendInt(out, frame.value(fap));
     }
     out += '\n';
   }

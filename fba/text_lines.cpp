@@ -1,0 +1,175 @@
+#include "fba/text_lines.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace fba::text {
+
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && IsBlank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && IsBlank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string Quote(std::string_view token) {
+  constexpr size_t kMaxShown = 40;
+  std::string out = "'";
+  for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
+    const auto c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  if (token.size() > kMaxShown) out += "...";
+  return out + "'";
+}
+
+bool Tokens::Next(std::string_view& token) {
+  while (!rest_.empty() && IsBlank(rest_.front())) rest_.remove_prefix(1);
+  if (rest_.empty()) return false;
+  size_t n = 0;
+  while (n < rest_.size() && !IsBlank(rest_[n])) ++n;
+  token = rest_.substr(0, n);
+  rest_.remove_prefix(n);
+  return true;
+}
+
+int64_t Tokens::CountRemaining() const {
+  Tokens copy = *this;
+  std::string_view ignored;
+  int64_t n = 0;
+  while (copy.Next(ignored)) ++n;
+  return n;
+}
+
+bool Lines::NextWithComments(TextLine& line) {
+  while (pos_ < text_.size()) {
+    const size_t start = pos_;
+    while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+    const std::string_view raw = text_.substr(start, pos_ - start);
+    if (pos_ < text_.size()) {
+      const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
+      pos_ += crlf ? 2 : 1;
+    }
+    ++physical_;
+    const std::string_view trimmed = Trim(raw);
+    if (trimmed.empty()) continue;
+    line.text = trimmed;
+    line.number = physical_;
+    line.comment = trimmed.front() == '#';
+    line.trailing_blank = raw.back() == ' ' || raw.back() == '\t';
+    return true;
+  }
+  return false;
+}
+
+bool Lines::Next(std::string_view& line, int64_t& number) {
+  TextLine next;
+  while (NextWithComments(next)) {
+    if (next.comment) continue;
+    line = next.text;
+    number = next.number;
+    last_trailing_blank_ = next.trailing_blank;
+    return true;
+  }
+  return false;
+}
+
+bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {
+  out_of_range = false;
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (end != token.data() + token.size()) return false;
+  if (ec == std::errc::result_out_of_range) out_of_range = true;
+  return ec == std::errc() || out_of_range;
+}
+
+bool ParseDouble(std::string_view token, double& value) {
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
+}
+
+bool LooksLikeMaskLine(std::string_view line) {
+  Tokens tokens(line);
+  std::string_view token;
+  int64_t n = 0;
+  while (tokens.Next(token)) {
+    if (!IsMaskEntry(token)) return false;
+    ++n;
+  }
+  return n > 4;
+}
+
+void Diagnostics::WarnOnce(bool& warned, int64_t line, const std::string& what) {
+  if (warned) return;
+  warned = true;
+  Warn(line, what);
+}
+
+Status ParseTextHeader(std::string_view line, int64_t number, const Diagnostics& diagnostics, TextHeader& header) {
+  const std::string header_form = "expected a header 'version name fps nframes', found ";
+  Tokens tokens(line);
+  std::string_view version;
+  if (!tokens.Next(version) || tokens.CountRemaining() < 2) {
+    return diagnostics.Error(number, header_form + Quote(line));
+  }
+  size_t end = line.size();
+  auto last_token = [&]() {
+    const size_t stop = end;
+    while (end > 0 && !IsBlank(line[end - 1])) --end;
+    std::string_view token = line.substr(end, stop - end);
+    while (end > 0 && IsBlank(line[end - 1])) --end;
+    return token;
+  };
+  const std::string_view frames_token = last_token();
+  const std::string_view fps_token = last_token();
+  const size_t name_begin = static_cast<size_t>(version.data() + version.size() - line.data());
+  header.name = end > name_begin ? Trim(line.substr(name_begin, end - name_begin)) : "";
+  header.version = version;
+
+  double version_number = 0;
+  if (!ParseDouble(version, version_number)) {
+    return diagnostics.Error(number, "expected a version number such as 2.1 as the first header field, found " +
+                                         Quote(version));
+  }
+  if (!ParseDouble(fps_token, header.fps) || !(header.fps > 0 && header.fps <= kMaxFps)) {
+    return diagnostics.Error(number, "expected a frame rate in (0, 1000] as the header's fps, found " +
+                                         Quote(fps_token));
+  }
+  bool out_of_range = false;
+  if (!ParseInt64(frames_token, header.declared_frames, out_of_range) || out_of_range ||
+      header.declared_frames < 0 || header.declared_frames > kMaxDeclaredFrames) {
+    return diagnostics.Error(number, "expected a frame count 0.." + std::to_string(kMaxDeclaredFrames) +
+                                         " as the header's nframes, found " + Quote(frames_token));
+  }
+  return Status::Ok();
+}
+
+std::string DeclaredFramesMismatch(int64_t declared, int64_t present) {
+  return "header declares " + std::to_string(declared) + " frames, the file has " + std::to_string(present) +
+         "; keeping the " + std::to_string(present) + " present";
+}
+
+void AppendInt(std::string& out, int64_t value) {
+  std::array<char, 24> buf{};
+  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
+  out.append(buf.data(), end);
+}
+
+std::string ShortestDouble(double value) {
+  std::array<char, 32> buf{};
+  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
+  return std::string(buf.data(), end);
+}
+
+}  // namespace fba::text

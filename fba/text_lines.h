@@ -1,0 +1,114 @@
+// Line and token machinery shared by fba_core's tolerant text readers (.fap, .bap): lines with
+// any line end, whole-line '#' comments, blank-separated tokens, strict number parsing, the
+// common header `version name fps nframes`, and one-line "file:line: ..." diagnostics.
+// Internal to the readers; nothing here allocates per token, so memory follows the text.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "fba/status.h"
+
+namespace fba::text {
+
+inline constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+// Beyond this a header's rate is not a frame rate but garbage; MPEG-4's frame_rate field tops
+// out at 255 anyway.
+inline constexpr double kMaxFps = 1000.0;
+inline constexpr int64_t kMaxDeclaredFrames = 2147483647;  // int32 max
+
+bool IsBlank(char c);  // space, tab, CR, VT, FF
+std::string_view Trim(std::string_view s);
+
+// A token as it may appear inside a one-line message: quoted, bounded length, no control bytes.
+std::string Quote(std::string_view token);
+
+// Whitespace-separated tokens of one line, produced one at a time.
+class Tokens {
+ public:
+  explicit Tokens(std::string_view line) : rest_(line) {}
+  bool Next(std::string_view& token);
+  int64_t CountRemaining() const;  // without consuming them
+
+ private:
+  std::string_view rest_;
+};
+
+struct TextLine {
+  std::string_view text;        // trimmed, never empty
+  int64_t number = 0;           // physical line number, 1-based
+  bool comment = false;         // first non-blank character is '#'
+  bool trailing_blank = false;  // the line (before its line end) ends with a space or tab
+};
+
+// The lines of a text. Line ends may be LF, CRLF or a lone CR; numbering counts physical lines;
+// blank lines are always skipped.
+class Lines {
+ public:
+  explicit Lines(std::string_view text) : text_(text) {}
+  // The next non-blank line, comments included.
+  bool NextWithComments(TextLine& line);
+  // The next meaningful line: comments are skipped too.
+  bool Next(std::string_view& line, int64_t& number);
+  // Whether the line last returned by Next() ended with a blank.
+  bool last_had_trailing_blank() const { return last_trailing_blank_; }
+  int64_t physical_lines() const { return physical_; }
+
+ private:
+  std::string_view text_;
+  size_t pos_ = 0;
+  int64_t physical_ = 0;
+  bool last_trailing_blank_ = false;
+};
+
+// Strict integer parsing (optional sign, "-0" allowed). Returns false when the token is not an
+// integer at all; out_of_range is set when it is one but does not fit int64.
+bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range);
+// A finite real number in from_chars syntax (optional leading '+').
+bool ParseDouble(std::string_view token, double& value);
+
+inline bool IsMaskEntry(std::string_view token) { return token == "0" || token == "1"; }
+// More than four tokens, all 0 or 1: a mask line rather than a header.
+bool LooksLikeMaskLine(std::string_view line);
+
+// Errors and warnings of one source, each a single line "name:line: what".
+class Diagnostics {
+ public:
+  Diagnostics(std::string source_name, std::vector<std::string>& warnings)
+      : source_name_(std::move(source_name)), warnings_(warnings) {}
+  std::string Where(int64_t line) const { return source_name_ + ":" + std::to_string(line) + ": "; }
+  Status Error(int64_t line, const std::string& what) const { return ParseError(Where(line) + what); }
+  void Warn(int64_t line, const std::string& what) { warnings_.push_back(Where(line) + what); }
+  // Warns the first time only; `warned` is the caller's flag for this kind of warning.
+  void WarnOnce(bool& warned, int64_t line, const std::string& what);
+  const std::string& source_name() const { return source_name_; }
+
+ private:
+  std::string source_name_;
+  std::vector<std::string>& warnings_;
+};
+
+// The header `version name fps nframes`: version = first token, fps and nframes = last two
+// tokens, name = everything between (names contain spaces and Windows paths; may be empty).
+// fps must be in (0, kMaxFps], nframes in 0..kMaxDeclaredFrames. The version is checked by the
+// caller: each format knows its own.
+struct TextHeader {
+  std::string_view version;
+  std::string_view name;
+  double fps = 0;
+  int64_t declared_frames = 0;
+};
+Status ParseTextHeader(std::string_view line, int64_t number, const Diagnostics& diagnostics, TextHeader& header);
+
+// The warning text for a header whose frame count differs from the frames present.
+std::string DeclaredFramesMismatch(int64_t declared, int64_t present);
+
+// Appends the decimal text of `value`.
+void AppendInt(std::string& out, int64_t value);
+// Shortest text that parses back to the same double (25 -> "25", 29.97 -> "29.97").
+std::string ShortestDouble(double value);
+
+}  // namespace fba::text
