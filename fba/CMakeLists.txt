@@ -3,6 +3,7 @@ add_library(fba_core
   fap_table.cpp
   fapu.cpp
   fap_file.cpp
+  bap_table.cpp
   text_lines.cpp
   file_io.cpp
   track_metrics.cpp
