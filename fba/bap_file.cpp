@@ -316,7 +316,14 @@ std::string HeaderName(const std::string& name, size_t max_length) {
 
 int32_t FileValue(int bap, int32_t value, BapAngleUnit unit) {
   if (unit != BapAngleUnit::kHalfTurn1e5 || !IsRotation(bap)) return value;
-  return static_cast<int32_t>(std::lround(static_cast<double>(value) / std::numbers::pi));
+  int64_t file = std::llround(static_cast<double>(value) / std::numbers::pi);
+  // Within 1 of int32's edge, the nearest half-turn value would read back beyond int32: take
+  // the one next to it, toward zero.
+  const double back = std::round(static_cast<double>(file) * std::numbers::pi);
+  if (back > std::numeric_limits<int32_t>::max() || back < std::numeric_limits<int32_t>::min()) {
+    file += file > 0 ? -1 : 1;
+  }
+  return static_cast<int32_t>(file);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -319,6 +320,16 @@ TEST(BapWrite, FrameRateAndLengthWarnings) {
   ASSERT_EQ(vreng->warnings.size(), 1u);
   EXPECT_NE(vreng->warnings[0].find("16 bits"), std::string::npos);
   EXPECT_TRUE(WriteBapText(t, Dialect(BapDialect::kVisage))->warnings.empty());  // VREng cannot read 296 anyway
+}
+
+TEST(BapWrite, HalfTurnsAtTheInt32EdgeStillReadBack) {
+  BapTrack t;
+  t.frames.resize(1);
+  t.frames[0].set(32, std::numeric_limits<int32_t>::min());
+  t.frames[0].set(33, std::numeric_limits<int32_t>::max());
+  const BapReadResult back = ReadOk(WriteOk(t, Dialect(BapDialect::kVreng)));
+  EXPECT_LE(std::abs(int64_t{back.track.frames[0].value(32)} - std::numeric_limits<int32_t>::min()), 3);
+  EXPECT_LE(std::abs(int64_t{back.track.frames[0].value(33)} - std::numeric_limits<int32_t>::max()), 3);
 }
 
 TEST(BapWrite, LayoutsAreChecked) {

@@ -21,6 +21,7 @@ function(fba_add_fuzz_target name)
 endfunction()
 
 fba_add_fuzz_target(fap_reader fba_core)
+fba_add_fuzz_target(bap_reader fba_core)
 fba_add_fuzz_target(timeline_reader fba_synthesis)
 fba_add_fuzz_target(stream_decoder fba_codec)
 fba_add_fuzz_target(codec_roundtrip fba_codec)
