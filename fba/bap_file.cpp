@@ -160,7 +160,7 @@ class BapParser {
     } else {
       layout.angle_unit = DefaultUnitOfVersion(layout.version);
       result_.angle_unit_source = "version " + layout.version +
-                                  (layout.angle_unit == BapAngleUnit::kHalfTurn1e5 ? " (VREng's convention)" : "");
+                                  (layout.angle_unit == BapAngleUnit::kHalfTurn1e5 ? ", VREng's convention" : "");
     }
   }
 
@@ -388,6 +388,26 @@ BapLayout LayoutForDialect(BapDialect dialect, const BapTrack& track) {
 
 Result<BapReadResult> ReadBapText(std::string_view text, const BapReadOptions& options) {
   return BapParser(text, options).Run();
+}
+
+bool LooksLikeBapText(std::string_view text) {
+  constexpr int64_t kLongestFapMask = kNumFaps + 1;
+  const auto is_long_mask = [&](std::string_view line) {
+    Tokens tokens(line);
+    std::string_view token;
+    int64_t n = 0;
+    while (tokens.Next(token) && n <= kLongestFapMask) {
+      if (!text::IsMaskEntry(token)) return false;
+      ++n;
+    }
+    return n > kLongestFapMask;
+  };
+  text::Lines lines(text);
+  std::string_view line;
+  int64_t number = 0;
+  if (!lines.Next(line, number)) return false;
+  if (text::LooksLikeMaskLine(line)) return is_long_mask(line);  // no header (a headerless .fap message?)
+  return lines.Next(line, number) && is_long_mask(line);
 }
 
 Result<BapReadResult> ReadBapFile(const std::string& path, BapReadOptions options) {

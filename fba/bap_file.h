@@ -76,10 +76,14 @@ struct BapReadResult {
   std::vector<std::string> warnings;  // each a one-line message naming file:line
   int64_t declared_frames = 0;        // nframes of the header (a hint: Greta's is the first batch only)
   BapLayout layout;                   // as found: version, largest mask length, unit, trailing blanks
-  std::string angle_unit_source;      // why that unit: "version 3.2", "comment on line 1", "option", ...
+  std::string angle_unit_source;      // why that unit: "version 3.2, VREng's convention", "comment on line 1", "option"
 };
 
 Result<BapReadResult> ReadBapText(std::string_view text, const BapReadOptions& options = {});
+
+// Whether a text is .bap rather than .fap, for callers that get no file name: its first mask
+// line has more than 69 entries (a .fap mask has 68, Greta's 69). Reads at most two lines.
+bool LooksLikeBapText(std::string_view text);
 Result<BapReadResult> ReadBapFile(const std::string& path, BapReadOptions options = {});
 
 struct BapWriteOptions {

@@ -1,13 +1,15 @@
-// `fba info FILE`: a summary of a .fap file, or of an .fba stream (delegated to the codec
-// commands' PrintStreamInfo).
+// `fba info FILE`: a summary of a .fap or .bap file, or of an .fba stream (delegated to the
+// codec commands' PrintStreamInfo).
 #include <algorithm>
 #include <cctype>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
+#include "tools/bap_summary.h"
 #include "tools/commands.h"
 #include "tools/track_summary.h"
 
@@ -18,13 +20,39 @@ struct InfoArgs {
   std::string path;
   double fps = 25.0;
   bool fps_given = false;
+  std::string bap_angle_unit;  // empty: by the file (unit comment, else version)
 };
 
-bool HasFbaExtension(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string ext = path.substr(path.size() - 4);
+bool HasExtension(const std::string& path, const std::string& extension) {
+  if (path.size() < extension.size()) return false;
+  std::string ext = path.substr(path.size() - extension.size());
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".fba";
+  return ext == extension;
+}
+bool HasFbaExtension(const std::string& path) { return HasExtension(path, ".fba"); }
+
+void RunBapInfo(const InfoArgs& args, std::string_view text) {
+  BapReadOptions options;
+  options.source_name = args.path;
+  if (!args.bap_angle_unit.empty()) options.angle_unit = BapAngleUnitByName(args.bap_angle_unit);
+  const BapReadResult read = ValueOrThrow(ReadBapText(text, options));
+  std::vector<std::string> warnings = read.warnings;
+  if (args.fps_given) {
+    warnings.push_back(args.path + ": --fps " + FormatNumber(args.fps) + " ignored: a .bap header gives " +
+                       FormatNumber(read.track.fps) + " fps");
+  }
+  TrackOrigin origin;
+  origin.source = args.path;
+  origin.format = "BAP text: " + DescribeBapLayout(read.layout);
+  origin.declared_frames = read.declared_frames;
+  std::string units = "rotations in 1e-5 rad";
+  if (read.layout.angle_unit != BapAngleUnit::kRadian1e5) units += ", converted from 100000 = 180 deg";
+  units += " (" + read.angle_unit_source + "); translations and extensions as written";
+  PrintBapTrackSummary(std::cout, read.track, SummarizeBapTrack(read.track), origin, units);
+  std::cout << "warnings    " << (warnings.empty() ? std::string("none") : std::to_string(warnings.size()) + " (on stderr)")
+            << '\n';
+  std::cout.flush();
+  PrintWarnings(std::cerr, warnings);
 }
 
 // An FBA stream starts with the visual object sequence (00 00 01 B0) in general, but the
@@ -46,6 +74,11 @@ void RunInfo(const InfoArgs& args) {
     PrintStreamInfo(args.path);
     return;
   }
+  if (HasExtension(args.path, ".bap") || (!HasExtension(args.path, ".fap") && LooksLikeBapText(text))) {
+    RunBapInfo(args, text);
+    return;
+  }
+  if (!args.bap_angle_unit.empty()) throw CliError(args.path + ": --bap-angle-unit applies to .bap files only");
   FapReadOptions options;
   options.source_name = args.path;
   options.headerless_fps = args.fps;
@@ -71,10 +104,15 @@ void RunInfo(const InfoArgs& args) {
 
 void AddInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* info = app.add_subcommand("info", "Summarize a .fap file (or an .fba stream)");
-  info->add_option("FILE", args->path, "a .fap text file, an .fba stream, or - for standard input")->required();
+  CLI::App* info = app.add_subcommand("info", "Summarize a .fap or .bap file (or an .fba stream)");
+  info->add_option("FILE", args->path, "a .fap or .bap text file, an .fba stream, or - for standard input")
+      ->required();
   info->add_option("--fps", args->fps, "frame rate for a .fap file without header (default 25)")
       ->check(CLI::Range(1e-3, 1000.0));
+  info->add_option("--bap-angle-unit", args->bap_angle_unit,
+                   "unit of a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: "
+                   "the file's '# angle unit:' comment, else halfturn for version 3.2 and rad1e5 otherwise")
+      ->check(CLI::IsMember({"rad1e5", "halfturn"}));
   info->callback([args, info] {
     args->fps_given = info->count("--fps") > 0;
     RunInfo(*args);

@@ -84,7 +84,7 @@ TEST(BapRead, Version32RotationsAreConvertedFromHalfTurns) {
   EXPECT_EQ(f.value(181), -90);  // translations are never converted
   EXPECT_EQ(f.value(182), 90);
   EXPECT_EQ(r.layout.angle_unit, BapAngleUnit::kHalfTurn1e5);
-  EXPECT_EQ(r.angle_unit_source, "version 3.2 (VREng's convention)");
+  EXPECT_EQ(r.angle_unit_source, "version 3.2, VREng's convention");
   EXPECT_EQ(DescribeBapLayout(r.layout), "VREng 3.2, 186 mask entries, angles in 100000 = 180 deg");
 
   BapReadOptions raw = Named("t.bap");

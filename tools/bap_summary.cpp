@@ -1,0 +1,136 @@
+#include "tools/bap_summary.h"
+
+#include <array>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "fba/bap_table.h"
+
+namespace fba::cli {
+namespace {
+
+std::string Degrees(int32_t value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", static_cast<double>(value) / kBapUnitsPerDegree);
+  return text;
+}
+
+std::string_view ShortKind(BapKind kind) {
+  switch (kind) {
+    case BapKind::kRotation: return "rot";
+    case BapKind::kTranslation: return "trans";
+    case BapKind::kExtension: return "ext";
+  }
+  return "?";
+}
+
+}  // namespace
+
+BapTrackSummary SummarizeBapTrack(const BapTrack& track) {
+  BapTrackSummary s;
+  s.frames = track.frames.size();
+  s.fps = track.fps;
+  s.duration_s = track.duration();
+  if (track.frames.empty()) return s;
+  s.first_frame_number = track.frames.front().frame_number;
+  s.last_frame_number = track.frames.back().frame_number;
+  if (track.fps > 0) {
+    s.numbered_duration_s = static_cast<double>(s.last_frame_number - s.first_frame_number + 1) / track.fps;
+  }
+
+  std::array<BapStats, kNumBaps> stats{};
+  std::set<std::string> masks;
+  bool equal_steps = track.frames.size() > 1;
+  for (size_t i = 0; i < track.frames.size(); ++i) {
+    const BapFrame& frame = track.frames[i];
+    masks.insert(frame.mask.to_string());
+    s.empty_frames += frame.mask.none();
+    if (i > 0) {
+      const BapFrame& previous = track.frames[i - 1];
+      if (frame.mask != previous.mask) ++s.mask_changes;
+      const int64_t step = frame.frame_number - previous.frame_number;
+      if (i == 1) s.frame_number_step = step;
+      if (step != s.frame_number_step) equal_steps = false;
+    }
+    for (int bap = 1; bap <= kNumBaps; ++bap) {
+      if (!frame.has(bap)) continue;
+      BapStats& st = stats[static_cast<size_t>(bap - 1)];
+      const int32_t v = frame.value(bap);
+      if (st.frames == 0 || v < st.min) st.min = v;
+      if (st.frames == 0 || v > st.max) st.max = v;
+      st.bap = bap;
+      ++st.frames;
+    }
+  }
+  if (!equal_steps) s.frame_number_step.reset();
+  s.distinct_masks = masks.size();
+  int last_group = 0;
+  for (uint16_t bap : BapCodingOrder()) {
+    const BapStats& st = stats[bap - 1u];
+    if (st.frames == 0) continue;
+    s.active.push_back(st);
+    if (Bap(bap).group != last_group) ++s.active_groups;
+    last_group = Bap(bap).group;
+  }
+  return s;
+}
+
+void PrintBapTrackSummary(std::ostream& out, const BapTrack& track, const BapTrackSummary& s,
+                          const TrackOrigin& origin, const std::string& units) {
+  auto row = [&](const std::string& label, const std::string& value) {
+    out << label << std::string(label.size() < 12 ? 12 - label.size() : 1, ' ') << value << '\n';
+  };
+  row("file", origin.source);
+  row("format", origin.format);
+  row("units", units);
+  row("name", track.name.empty() ? "(none)" : track.name);
+  row("fps", FormatNumber(s.fps));
+  std::string frames = std::to_string(s.frames);
+  if (s.frames > 0) {
+    frames += " (numbered " + std::to_string(s.first_frame_number) + ".." + std::to_string(s.last_frame_number);
+    if (!s.frame_number_step) frames += ", with gaps";
+    else if (*s.frame_number_step != 1) frames += ", step " + std::to_string(*s.frame_number_step);
+    frames += ")";
+  }
+  if (origin.declared_frames >= 0 && origin.declared_frames != static_cast<int64_t>(s.frames)) {
+    frames += "; header declares " + std::to_string(origin.declared_frames);
+  }
+  row("frames", frames);
+  char duration[96];
+  if (s.frames > 1 && !s.frame_number_step) {
+    std::snprintf(duration, sizeof duration, "%.3f s (%.3f s by frame numbers)", s.duration_s, s.numbered_duration_s);
+  } else {
+    std::snprintf(duration, sizeof duration, "%.3f s", s.duration_s);
+  }
+  row("duration", duration);
+  row("masks", std::to_string(s.distinct_masks) + " distinct, " + std::to_string(s.mask_changes) +
+                   (s.mask_changes == 1 ? " change" : " changes") +
+                   (s.empty_frames > 0 ? ", " + std::to_string(s.empty_frames) + " empty frames" : ""));
+  row("active BAPs", std::to_string(s.active.size()) + " in " + std::to_string(s.active_groups) +
+                         (s.active_groups == 1 ? " group" : " groups"));
+  if (s.active.empty()) return;
+  out << "    BAP  name                          kind  frames        min        max    min deg    max deg\n";
+  int group = 0;
+  for (const BapStats& st : s.active) {
+    const BapInfo& info = Bap(st.bap);
+    if (info.group != group) {
+      group = info.group;
+      const BapGroupInfo& g = BapGroup(group);
+      int present = 0;
+      for (const BapStats& other : s.active) present += Bap(other.bap).group == group;
+      out << "  group " << group << ": " << g.label << " (" << present << " of " << g.size() << ")\n";
+    }
+    const bool rotation = info.kind == BapKind::kRotation;
+    std::ostringstream line;
+    line << std::right << std::setw(7) << st.bap << "  " << std::left << std::setw(29) << info.name << ' '
+         << std::setw(5) << ShortKind(info.kind) << std::right << std::setw(7) << st.frames << std::setw(11) << st.min
+         << std::setw(11) << st.max;
+    if (rotation) line << std::setw(11) << Degrees(st.min) << std::setw(11) << Degrees(st.max);
+    out << line.str() << '\n';
+  }
+}
+
+}  // namespace fba::cli
