@@ -116,8 +116,8 @@ class BapParser {
     if (!value) return;
     const std::optional<BapAngleUnit> unit = BapAngleUnitByName(*value);
     if (!unit) {
-      diagnostics_.Warn(line.number, "unknown angle unit " + Quote(*value) + " (known: '1e-5 rad', '100000 = 180 deg'); "
-                                     "comment ignored");
+      diagnostics_.Warn(line.number, "unknown angle unit " + Quote(*value) +
+                                         " (known: '1e-5 rad', '100000 = 180 deg'); comment ignored");
       return;
     }
     if (comment_unit_) {
@@ -134,7 +134,8 @@ class BapParser {
   Status ParseHeader(std::string_view line, int64_t number) {
     text::TextHeader header;
     FBA_RETURN_IF_ERROR(text::ParseTextHeader(line, number, diagnostics_, header));
-    const bool known = VersionIs(header.version, 3.1) || VersionIs(header.version, 3.2) || VersionIs(header.version, 2.1);
+    const std::string_view v = header.version;
+    const bool known = VersionIs(v, 3.1) || VersionIs(v, 3.2) || VersionIs(v, 2.1);
     if (!known) {
       diagnostics_.Warn(number, "unknown .bap version " + Quote(header.version) +
                                     " (known: 3.1, 3.2, 2.1); mask lengths are taken from each mask line");
@@ -238,9 +239,7 @@ class BapParser {
     const auto expected = static_cast<int64_t>(frame.mask.count());
     const int64_t found = tokens.CountRemaining();
     if (found != expected) {
-      return diagnostics_.Error(number, "expected " + std::to_string(expected) + " values after frame number " +
-                                            std::to_string(frame.frame_number) + " for the mask on line " +
-                                            std::to_string(mask_line) + ", found " + std::to_string(found));
+      return diagnostics_.Error(number, text::ValueCountMismatch(expected, frame.frame_number, mask_line, found));
     }
     for (int bap = 1; bap <= kNumBaps; ++bap) {
       if (!frame.has(bap)) continue;

@@ -249,7 +249,7 @@ constexpr std::array<std::string_view, kNumBapGroups> kGroupLabels = {
 
 constexpr std::array<uint16_t, kNumBaps> MakeCodingOrder() {
   std::array<uint16_t, kNumBaps> order{};
-  for (int i = 0; i < kNumStandardBaps; ++i) order[static_cast<size_t>(i)] = kStandardCodingOrder[static_cast<size_t>(i)];
+  for (size_t i = 0; i < kStandardCodingOrder.size(); ++i) order[i] = kStandardCodingOrder[i];
   for (int b = kNumStandardBaps + 1; b <= kNumBaps; ++b) order[static_cast<size_t>(b - 1)] = static_cast<uint16_t>(b);
   return order;
 }

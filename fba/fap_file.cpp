@@ -268,9 +268,7 @@ class FapParser {
                                                       shortfall == kVisemeFields + kExpressionFields - 2);
     const int64_t expected = full - (viseme_one ? kVisemeFields - 1 : 0) - (expression_one ? kExpressionFields - 1 : 0);
     if (found != expected) {
-      return Error(number, "expected " + std::to_string(full) + " values after frame number " +
-                               std::to_string(frame.frame_number) + " for the mask on line " +
-                               std::to_string(mask_line) + ", found " + std::to_string(found));
+      return Error(number, text::ValueCountMismatch(full, frame.frame_number, mask_line, found));
     }
     if (viseme_one || expression_one) {
       WarnOnce(warned_one_value_, number,

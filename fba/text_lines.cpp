@@ -155,6 +155,11 @@ Status ParseTextHeader(std::string_view line, int64_t number, const Diagnostics&
   return Status::Ok();
 }
 
+std::string ValueCountMismatch(int64_t expected, int64_t frame_number, int64_t mask_line, int64_t found) {
+  return "expected " + std::to_string(expected) + " values after frame number " + std::to_string(frame_number) +
+         " for the mask on line " + std::to_string(mask_line) + ", found " + std::to_string(found);
+}
+
 std::string DeclaredFramesMismatch(int64_t declared, int64_t present) {
   return "header declares " + std::to_string(declared) + " frames, the file has " + std::to_string(present) +
          "; keeping the " + std::to_string(present) + " present";

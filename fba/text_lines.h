@@ -103,6 +103,9 @@ struct TextHeader {
 };
 Status ParseTextHeader(std::string_view line, int64_t number, const Diagnostics& diagnostics, TextHeader& header);
 
+// The error text for a value line whose count does not match its mask line.
+std::string ValueCountMismatch(int64_t expected, int64_t frame_number, int64_t mask_line, int64_t found);
+
 // The warning text for a header whose frame count differs from the frames present.
 std::string DeclaredFramesMismatch(int64_t declared, int64_t present);
 

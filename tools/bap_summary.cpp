@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iomanip>
 #include <ostream>
-#include <set>
 #include <sstream>
 
 #include "fba/bap_table.h"
@@ -34,27 +33,15 @@ BapTrackSummary SummarizeBapTrack(const BapTrack& track) {
   s.frames = track.frames.size();
   s.fps = track.fps;
   s.duration_s = track.duration();
+  s.sequence = SummarizeFrameSequence(track.frames);
   if (track.frames.empty()) return s;
-  s.first_frame_number = track.frames.front().frame_number;
-  s.last_frame_number = track.frames.back().frame_number;
   if (track.fps > 0) {
-    s.numbered_duration_s = static_cast<double>(s.last_frame_number - s.first_frame_number + 1) / track.fps;
+    const int64_t numbered = s.sequence.last_frame_number - s.sequence.first_frame_number + 1;
+    s.numbered_duration_s = static_cast<double>(numbered) / track.fps;
   }
 
   std::array<BapStats, kNumBaps> stats{};
-  std::set<std::string> masks;
-  bool equal_steps = track.frames.size() > 1;
-  for (size_t i = 0; i < track.frames.size(); ++i) {
-    const BapFrame& frame = track.frames[i];
-    masks.insert(frame.mask.to_string());
-    s.empty_frames += frame.mask.none();
-    if (i > 0) {
-      const BapFrame& previous = track.frames[i - 1];
-      if (frame.mask != previous.mask) ++s.mask_changes;
-      const int64_t step = frame.frame_number - previous.frame_number;
-      if (i == 1) s.frame_number_step = step;
-      if (step != s.frame_number_step) equal_steps = false;
-    }
+  for (const BapFrame& frame : track.frames) {
     for (int bap = 1; bap <= kNumBaps; ++bap) {
       if (!frame.has(bap)) continue;
       BapStats& st = stats[static_cast<size_t>(bap - 1)];
@@ -65,8 +52,6 @@ BapTrackSummary SummarizeBapTrack(const BapTrack& track) {
       ++st.frames;
     }
   }
-  if (!equal_steps) s.frame_number_step.reset();
-  s.distinct_masks = masks.size();
   int last_group = 0;
   for (uint16_t bap : BapCodingOrder()) {
     const BapStats& st = stats[bap - 1u];
@@ -88,11 +73,13 @@ void PrintBapTrackSummary(std::ostream& out, const BapTrack& track, const BapTra
   row("units", units);
   row("name", track.name.empty() ? "(none)" : track.name);
   row("fps", FormatNumber(s.fps));
+  const FrameSequenceStats& seq = s.sequence;
   std::string frames = std::to_string(s.frames);
   if (s.frames > 0) {
-    frames += " (numbered " + std::to_string(s.first_frame_number) + ".." + std::to_string(s.last_frame_number);
-    if (!s.frame_number_step) frames += ", with gaps";
-    else if (*s.frame_number_step != 1) frames += ", step " + std::to_string(*s.frame_number_step);
+    frames += " (numbered " + std::to_string(seq.first_frame_number) + ".." + std::to_string(seq.last_frame_number);
+    if (s.frames > 1 && !seq.frame_number_step) frames += ", with gaps";
+    else if (seq.frame_number_step && *seq.frame_number_step != 1)
+      frames += ", step " + std::to_string(*seq.frame_number_step);
     frames += ")";
   }
   if (origin.declared_frames >= 0 && origin.declared_frames != static_cast<int64_t>(s.frames)) {
@@ -100,15 +87,15 @@ void PrintBapTrackSummary(std::ostream& out, const BapTrack& track, const BapTra
   }
   row("frames", frames);
   char duration[96];
-  if (s.frames > 1 && !s.frame_number_step) {
+  if (s.frames > 1 && !seq.frame_number_step) {
     std::snprintf(duration, sizeof duration, "%.3f s (%.3f s by frame numbers)", s.duration_s, s.numbered_duration_s);
   } else {
     std::snprintf(duration, sizeof duration, "%.3f s", s.duration_s);
   }
   row("duration", duration);
-  row("masks", std::to_string(s.distinct_masks) + " distinct, " + std::to_string(s.mask_changes) +
-                   (s.mask_changes == 1 ? " change" : " changes") +
-                   (s.empty_frames > 0 ? ", " + std::to_string(s.empty_frames) + " empty frames" : ""));
+  row("masks", std::to_string(seq.distinct_masks) + " distinct, " + std::to_string(seq.mask_changes) +
+                   (seq.mask_changes == 1 ? " change" : " changes") +
+                   (seq.empty_frames > 0 ? ", " + std::to_string(seq.empty_frames) + " empty frames" : ""));
   row("active BAPs", std::to_string(s.active.size()) + " in " + std::to_string(s.active_groups) +
                          (s.active_groups == 1 ? " group" : " groups"));
   if (s.active.empty()) return;

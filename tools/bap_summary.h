@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <iosfwd>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +24,7 @@ struct BapTrackSummary {
   double fps = 0;
   double duration_s = 0;           // frames / fps
   double numbered_duration_s = 0;  // (last - first frame number + 1) / fps: how a player timing by number sees it
-  int64_t first_frame_number = 0;
-  int64_t last_frame_number = 0;
-  std::optional<int64_t> frame_number_step;  // set when every step between frame numbers is equal
-  size_t distinct_masks = 0;
-  size_t mask_changes = 0;
-  size_t empty_frames = 0;         // frames whose mask is empty
+  FrameSequenceStats sequence;     // numbering and masks
   std::vector<BapStats> active;    // BAPs masked in at least one frame, in coding order (by group)
   int active_groups = 0;
 };

@@ -31,6 +31,14 @@ bool HasExtension(const std::string& path, const std::string& extension) {
 }
 bool HasFbaExtension(const std::string& path) { return HasExtension(path, ".fba"); }
 
+// The last row of a summary, then the warnings themselves on stderr.
+void PrintWarningsRow(const std::vector<std::string>& warnings) {
+  std::cout << "warnings    " << (warnings.empty() ? std::string("none") : std::to_string(warnings.size()) + " (on stderr)")
+            << '\n';
+  std::cout.flush();
+  PrintWarnings(std::cerr, warnings);
+}
+
 void RunBapInfo(const InfoArgs& args, std::string_view text) {
   BapReadOptions options;
   options.source_name = args.path;
@@ -49,10 +57,7 @@ void RunBapInfo(const InfoArgs& args, std::string_view text) {
   if (read.layout.angle_unit != BapAngleUnit::kRadian1e5) units += ", converted from 100000 = 180 deg";
   units += " (" + read.angle_unit_source + "); translations and extensions as written";
   PrintBapTrackSummary(std::cout, read.track, SummarizeBapTrack(read.track), origin, units);
-  std::cout << "warnings    " << (warnings.empty() ? std::string("none") : std::to_string(warnings.size()) + " (on stderr)")
-            << '\n';
-  std::cout.flush();
-  PrintWarnings(std::cerr, warnings);
+  PrintWarningsRow(warnings);
 }
 
 // An FBA stream starts with the visual object sequence (00 00 01 B0) in general, but the
@@ -94,10 +99,7 @@ void RunInfo(const InfoArgs& args) {
                                   : "FAP text, version " + read.track.version;
   origin.declared_frames = read.headerless ? -1 : read.declared_frames;
   PrintTrackSummary(std::cout, read.track, SummarizeTrack(read.track), origin);
-  std::cout << "warnings    " << (warnings.empty() ? std::string("none") : std::to_string(warnings.size()) + " (on stderr)")
-            << '\n';
-  std::cout.flush();
-  PrintWarnings(std::cerr, warnings);
+  PrintWarningsRow(warnings);
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cstdio>
 #include <ostream>
-#include <set>
 #include <string>
 
 #include "fba/fap_table.h"
@@ -37,23 +36,15 @@ TrackSummary SummarizeTrack(const FapTrack& track) {
   s.frames = track.frames.size();
   s.fps = track.fps;
   s.duration_s = track.duration();
-  if (track.frames.empty()) return s;
-  s.first_frame_number = track.frames.front().frame_number;
-  s.last_frame_number = track.frames.back().frame_number;
+  const FrameSequenceStats sequence = SummarizeFrameSequence(track.frames);
+  s.first_frame_number = sequence.first_frame_number;
+  s.last_frame_number = sequence.last_frame_number;
+  s.frame_number_step = sequence.frame_number_step;
+  s.distinct_masks = sequence.distinct_masks;
+  s.mask_changes = sequence.mask_changes;
 
   std::array<FapStats, kNumFaps> stats{};
-  std::set<std::string> masks;
-  bool equal_steps = track.frames.size() > 1;
-  for (size_t i = 0; i < track.frames.size(); ++i) {
-    const FapFrame& frame = track.frames[i];
-    masks.insert(frame.mask.to_string());
-    if (i > 0) {
-      const FapFrame& previous = track.frames[i - 1];
-      if (frame.mask != previous.mask) ++s.mask_changes;
-      const int64_t step = frame.frame_number - previous.frame_number;
-      if (i == 1) s.frame_number_step = step;
-      if (step != s.frame_number_step) equal_steps = false;
-    }
+  for (const FapFrame& frame : track.frames) {
     for (int fap = 1; fap <= kNumFaps; ++fap) {
       if (!frame.has(fap)) continue;
       FapStats& st = stats[static_cast<size_t>(fap - 1)];
@@ -64,8 +55,6 @@ TrackSummary SummarizeTrack(const FapTrack& track) {
       ++st.frames;
     }
   }
-  if (!equal_steps) s.frame_number_step.reset();
-  s.distinct_masks = masks.size();
   for (const FapStats& st : stats) {
     if (st.frames > 0) s.active.push_back(st);
   }

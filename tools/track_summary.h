@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,38 @@ struct TrackSummary {
 };
 
 TrackSummary SummarizeTrack(const FapTrack& track);
+
+// What a summary says about a sequence of frames (FapFrame or BapFrame): numbering and masks.
+struct FrameSequenceStats {
+  int64_t first_frame_number = 0;
+  int64_t last_frame_number = 0;
+  std::optional<int64_t> frame_number_step;  // set when every step between frame numbers is equal
+  size_t distinct_masks = 0;
+  size_t mask_changes = 0;                   // frames whose mask differs from the previous frame's
+  size_t empty_frames = 0;                   // frames whose mask is empty
+};
+
+template <typename Frame>
+FrameSequenceStats SummarizeFrameSequence(const std::vector<Frame>& frames) {
+  FrameSequenceStats s;
+  if (frames.empty()) return s;
+  s.first_frame_number = frames.front().frame_number;
+  s.last_frame_number = frames.back().frame_number;
+  std::set<std::string> masks;
+  bool equal_steps = frames.size() > 1;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    masks.insert(frames[i].mask.to_string());
+    s.empty_frames += frames[i].mask.none();
+    if (i == 0) continue;
+    if (frames[i].mask != frames[i - 1].mask) ++s.mask_changes;
+    const int64_t step = frames[i].frame_number - frames[i - 1].frame_number;
+    if (i == 1) s.frame_number_step = step;
+    if (step != s.frame_number_step) equal_steps = false;
+  }
+  if (!equal_steps) s.frame_number_step.reset();
+  s.distinct_masks = masks.size();
+  return s;
+}
 
 // Where a track came from, for the lines above the statistics.
 struct TrackOrigin {
