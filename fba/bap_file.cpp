@@ -5,7 +5,8 @@
 // and token machinery is the .fap reader's (fba/text_lines.h).
 //
 // Memory is bounded by the text: a frame needs a mask line of at least kMinMaskEntries entries,
-// so the track holds at most about 3.6 bytes per byte of input, whatever the header claims.
+// so the frames take at most about 3.6 bytes per byte of input (twice that while the vector
+// grows), whatever the header claims.
 #include "fba/bap_file.h"
 
 #include <algorithm>
