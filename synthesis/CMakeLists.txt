@@ -1,10 +1,13 @@
 # fba_synthesis -> fba_core only: emotion profiles (Raouzaiou, Tsapatsoulis, Kollias), the
-# Whissell emotion wheel, keyframe timelines and FAP track synthesis.
+# Whissell emotion wheel, keyframe timelines and FAP track synthesis; recognition (the same
+# profiles, inverted) and what the analysis side sends (Figure 1).
 add_library(fba_synthesis STATIC
   archetype_data.cpp
   emotion_resolve.cpp
   emotion_words.cpp
   profile.cpp
+  recognize.cpp
+  send.cpp
   synthesize.cpp
   text_lines.cpp
   timeline.cpp

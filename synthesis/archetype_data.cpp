@@ -82,7 +82,24 @@ constexpr std::string_view kSurpriseVocabulary[] = {"raise_l_o_eyebrow", "raise_
                                                     "raise_r_m_eyebrow", "raise_l_i_eyebrow", "raise_r_i_eyebrow",
                                                     "open_jaw",          "squeeze_l_eyebrow", "squeeze_r_eyebrow"};
 
+// P_Su^(1), the chapter's Table 4, FAP by FAP as printed ("F6 = F7", "F10 = F11", "F53 = F54" are
+// written out). Unlike Table 3 these are FAP values, not Table 2 features: the eyelids are already
+// in the FAP sign (negative: the lid opens) and per lid, so no conversion applies; the lower lip
+// (F5, F10, F11) drops with the wide-open jaw.
+constexpr PublishedRange kSurpriseOpen[] = {
+    {3, 1150, 1252},  {5, -792, -700},  {6, -141, -101},  {7, -141, -101},  {10, -530, -470},
+    {11, -530, -470}, {19, -350, -324}, {20, -346, -320}, {21, -350, -324}, {22, -346, -320},
+    {31, 314, 340},   {32, 295, 321},   {33, 195, 221},   {34, 191, 217},   {35, 72, 98},
+    {36, 73, 99},     {53, -141, -101}, {54, -141, -101},
+};
+
+constexpr PublishedProfile kPublishedProfiles[] = {
+    {"surprise_open", kSurprise, "Karpouzis et al. 2004, Table 4, P_Su^(1)", kSurpriseOpen},
+};
+
 }  // namespace
+
+std::span<const PublishedProfile> PublishedProfiles() { return kPublishedProfiles; }
 
 std::span<const std::string_view> VocabularyNames(int archetype) {
   switch (archetype) {

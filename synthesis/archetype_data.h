@@ -55,6 +55,23 @@ std::vector<int> Vocabulary(int archetype);
 // independent implementation of the method verified), and the word "happy" keeps 5.3.
 double ArchetypeActivation(int archetype);
 
+// Profiles published besides Table 3, as printed (FAP units, MPEG-4 FAP signs, [low, high]).
+// Today one: the second surprise profile P_Su^(1) of Karpouzis, Raouzaiou, Drosopoulos, Ioannou,
+// Balomenos, Tsapatsoulis, Kollias, "Facial Expression and Gesture Analysis for Emotionally-Rich
+// Man-Machine Interaction" (2004), Table 4 (their P_Su^(0) is Table 3's surprise, which is
+// DefaultProfile(kSurprise) already). The profile set adds them after the six defaults.
+struct PublishedRange {
+  int fap = 0;
+  double low = 0, high = 0;
+};
+struct PublishedProfile {
+  std::string_view name;
+  int archetype = 0;
+  std::string_view source;
+  std::span<const PublishedRange> ranges;  // ascending FAP number
+};
+std::span<const PublishedProfile> PublishedProfiles();
+
 // Where the archetypes sit on the emotion wheel, in degrees. Two published sets:
 //  * kWhissell: Whissell's own angles of the archetype words (Whissell 1989 as tabulated for
 //    the emotion wheel of Cowie et al. 2001): fear 70.3, sadness 108.5, surprise 146.7,

@@ -46,21 +46,13 @@ ResolvedEmotion SameCategory(const std::string& label, int archetype, double act
 
 ResolvedEmotion PlaceByAngle(const std::string& label, double angle, double activation,
                              const EmotionContext& context) {
-  const double theta = Wrap360(angle);
-  int nearest = 0, below = 0, above = 0;
-  double nearest_distance = 1e9, below_distance = 1e9, above_distance = 1e9;
-  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
-    const double at = ArchetypeAngle(archetype, context.angles);
-    const double ccw_from = Wrap360(theta - at);  // how far theta lies past the archetype
-    const double ccw_to = Wrap360(at - theta);    // how far the archetype lies past theta
-    const double distance = std::min(ccw_from, ccw_to);
-    if (distance < nearest_distance) nearest = archetype, nearest_distance = distance;
-    if (ccw_from < below_distance) below = archetype, below_distance = ccw_from;
-    if (ccw_to < above_distance) above = archetype, above_distance = ccw_to;
-  }
+  const WheelPlacement place = PlaceOnWheel(angle, context.angles);
+  const double theta = place.angle;
+  const int nearest = place.nearest, below = place.below, above = place.above;
+  const double below_distance = place.below_distance, above_distance = place.above_distance;
   const std::string where =
       "at " + FormatNumber(theta, 1) + " deg (" + std::string(AngleSetName(context.angles)) + " angles)";
-  if (nearest_distance <= kCategoryHalfBand)
+  if (place.in_band())
     return SameCategory(label, nearest, activation, context,
                         where + " within 11.25 deg of " + std::string(ExpressionName(nearest)));
 
@@ -91,6 +83,30 @@ ResolvedEmotion PlaceByAngle(const std::string& label, double angle, double acti
 }
 
 }  // namespace
+
+WheelPlacement PlaceOnWheel(double angle, AngleSet angles) {
+  WheelPlacement place;
+  place.angle = Wrap360(angle);
+  place.nearest_distance = place.below_distance = place.above_distance = 1e9;
+  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
+    const double at = ArchetypeAngle(archetype, angles);
+    const double ccw_from = Wrap360(place.angle - at);  // how far the angle lies past the archetype
+    const double ccw_to = Wrap360(at - place.angle);    // how far the archetype lies past the angle
+    const double distance = std::min(ccw_from, ccw_to);
+    if (distance < place.nearest_distance) place.nearest = archetype, place.nearest_distance = distance;
+    if (ccw_from < place.below_distance) place.below = archetype, place.below_distance = ccw_from;
+    if (ccw_to < place.above_distance) place.above = archetype, place.above_distance = ccw_to;
+  }
+  return place;
+}
+
+WordCategories CategoriesOf(const EmotionWord& word, AngleSet angles) {
+  if (word.category) return {word.category, 0};
+  if (!word.angle) return {};
+  const WheelPlacement place = PlaceOnWheel(*word.angle, angles);
+  if (place.in_band()) return {place.nearest, 0};
+  return {place.below, place.above};
+}
 
 std::vector<std::string> KnownEmotionNames(const EmotionContext& context) {
   std::vector<std::string> names = {"neutral"};

@@ -49,6 +49,25 @@ struct EmotionContext {
   AngleSet angles = AngleSet::kWhissell;
 };
 
+// Where an angle sits among the archetypes on the wheel: the nearest archetype, and the archetypes
+// just below and just above it (counter-clockwise distances in degrees).
+struct WheelPlacement {
+  double angle = 0;  // wrapped to [0, 360)
+  int nearest = 0, below = 0, above = 0;
+  double nearest_distance = 0, below_distance = 0, above_distance = 0;
+  bool in_band() const { return nearest_distance <= kCategoryHalfBand; }
+};
+WheelPlacement PlaceOnWheel(double angle, AngleSet angles);
+
+// The archetype categories a word stands for, by the rule ResolveEmotion applies: its own category,
+// else the archetype whose half-band holds its angle, else the two neighbours it blends (the one
+// below its angle first). {0, 0} for a word with neither category nor angle.
+struct WordCategories {
+  int primary = 0;
+  int secondary = 0;  // 0 unless the word is a wheel blend
+};
+WordCategories CategoriesOf(const EmotionWord& word, AngleSet angles);
+
 Result<ResolvedEmotion> ResolveEmotion(const EmotionRequest& request, const EmotionContext& context);
 
 // Every name ResolveEmotion accepts (archetypes, profiles, words), for suggestions and listings.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "fba/fap_table.h"
 #include "synthesis/text_lines.h"
@@ -58,8 +59,9 @@ const FapRange* Profile::find(int fap) const {
 // direction: e.g. f3 = D3 - D3neutral grows as the upper lip moves down (lower_t_midlip: down),
 // f1 = D1neutral - D1 grows as the brows move together (squeeze_l_eyebrow: toward the centre),
 // f14 grows as the mouth widens, which both stretch_l (left) and stretch_r (right) mean.
-FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev) {
+FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev, LowerLipReading lower_lip) {
   if (IsEyelid(fap)) return {-0.5 * feature_mean, 0.5 * feature_stddev};
+  if (fap == 5 && lower_lip == LowerLipReading::kPhysical) return {-feature_mean, feature_stddev};
   return {feature_mean, feature_stddev};
 }
 
@@ -69,17 +71,19 @@ FapRange InitialRange(int fap, FapStatistic statistic) {
   return m >= 0 ? FapRange{fap, 0.0, m + s} : FapRange{fap, m - s, 0.0};
 }
 
-Profile DefaultProfile(int archetype) {
+Profile DefaultProfile(int archetype, LowerLipReading lower_lip) {
   Profile profile;
   if (!IsArchetype(archetype)) return profile;
   profile.name = std::string(ExpressionName(archetype));
   profile.archetype = archetype;
   profile.activation = ArchetypeActivation(archetype);
-  profile.source = "Raouzaiou et al., Table 3 via eqs. (1)/(2)";
+  profile.source = lower_lip == LowerLipReading::kPhysical
+                       ? "Raouzaiou et al., Table 3 via eqs. (1)/(2), F5 read physically"
+                       : "Raouzaiou et al., Table 3 via eqs. (1)/(2)";
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     const Table3Cell cell = Table3CellFor(archetype, fap);
     if (cell.kind != CellKind::kMeasured) continue;
-    profile.ranges.push_back(InitialRange(fap, FeatureToFapStatistic(fap, cell.mean, cell.stddev)));
+    profile.ranges.push_back(InitialRange(fap, FeatureToFapStatistic(fap, cell.mean, cell.stddev, lower_lip)));
   }
   return profile;
 }
@@ -112,10 +116,19 @@ Profile BlendProfiles(const Profile& a, double weight_a, const Profile& b, doubl
   return blend;
 }
 
-ProfileSet::ProfileSet() {
+ProfileSet::ProfileSet(LowerLipReading lower_lip) {
   for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
     primary_[static_cast<size_t>(archetype)] = profiles_.size();
-    profiles_.push_back(DefaultProfile(archetype));
+    profiles_.push_back(DefaultProfile(archetype, lower_lip));
+  }
+  for (const PublishedProfile& published : PublishedProfiles()) {
+    Profile profile;
+    profile.name = std::string(published.name);
+    profile.archetype = published.archetype;
+    profile.activation = ArchetypeActivation(published.archetype);
+    profile.source = std::string(published.source);
+    for (const PublishedRange& r : published.ranges) profile.ranges.push_back({r.fap, r.low, r.high});
+    profiles_.push_back(std::move(profile));
   }
 }
 
@@ -139,80 +152,125 @@ std::vector<const Profile*> ProfileSet::OfArchetype(int archetype) const {
 Status ProfileSet::LoadText(std::string_view text, std::string_view source_name) {
   FBA_ASSIGN_OR_RETURN(std::vector<TextLine> lines, SplitTextLines(text, source_name));
   // Parse into a copy so that a bad file leaves the set as it was.
-  std::vector<Profile> parsed;
-  std::map<size_t, int> new_primaries;  // index in parsed -> archetype
-  std::map<std::string, int> defined_at;
-  for (const Profile& existing : profiles_) defined_at[existing.name] = 0;
+  struct Parsed {
+    Profile profile;
+    bool make_primary = false;
+    std::optional<size_t> replaces;  // index in profiles_ of the profile it replaces
+  };
+  std::vector<Parsed> parsed;
+  std::map<std::string, int> defined_at;  // name -> line in this file
   auto error = [&](int line, const std::string& message) { return LineError(source_name, line, message); };
+  auto existing_index = [&](const std::string& name) -> std::optional<size_t> {
+    for (size_t i = 0; i < profiles_.size(); ++i)
+      if (profiles_[i].name == name) return i;
+    return std::nullopt;
+  };
 
   for (const TextLine& line : lines) {
     const auto& f = line.fields;
     if (Lowercase(f[0]) == "profile") {
-      if (f.size() < 3) return error(line.number, "expected 'profile NAME ARCHETYPE [activation=A] [default]'");
+      if (f.size() < 3)
+        return error(line.number, "expected 'profile NAME ARCHETYPE [activation=A] [default] [replace]', found " +
+                                      std::to_string(f.size()) + " field(s)");
       const std::string name = Lowercase(f[1]);
       if (!IsValidProfileName(name))
         return error(line.number, "profile name '" + std::string(f[1]) +
                                       "' must be 1-64 characters of a-z, 0-9, '_', '-', '.'");
-      if (ExpressionByName(name) || name == "neutral")
-        return error(line.number, "profile name '" + name + "' is an archetype's name; choose another");
-      if (const auto it = defined_at.find(name); it != defined_at.end())
-        return error(line.number, "profile '" + name + "' is already defined" +
-                                      (it->second > 0 ? " at line " + std::to_string(it->second) : ""));
       const auto archetype = ParseArchetype(f[2]);
       if (!archetype)
         return error(line.number, "unknown archetype '" + std::string(f[2]) +
                                       "' (expected joy, sadness, anger, fear, disgust, surprise or 1..6)");
-      if (parsed.size() + profiles_.size() >= kMaxProfiles)
-        return error(line.number, "more than " + std::to_string(kMaxProfiles) + " profiles");
-      Profile profile;
-      profile.name = name;
-      profile.archetype = *archetype;
-      profile.activation = ArchetypeActivation(*archetype);
-      profile.source = std::string(source_name) + ":" + std::to_string(line.number);
+      Parsed entry;
+      entry.profile.name = name;
+      entry.profile.archetype = *archetype;
+      entry.profile.activation = ArchetypeActivation(*archetype);
+      entry.profile.source = std::string(source_name) + ":" + std::to_string(line.number);
+      bool replace = false;
       for (size_t i = 3; i < f.size(); ++i) {
         const KeyValue kv = SplitKeyValue(f[i]);
         if (kv.key == "default" && !kv.has_value) {
-          new_primaries[parsed.size()] = *archetype;
+          entry.make_primary = true;
+        } else if (kv.key == "replace" && !kv.has_value) {
+          replace = true;
         } else if (kv.key == "activation" && kv.has_value) {
           const auto a = ParseDouble(kv.value);
           if (!a || *a <= 0 || *a > 10)
             return error(line.number, "activation '" + std::string(kv.value) + "' is not a number in (0, 10]");
-          profile.activation = *a;
+          entry.profile.activation = *a;
         } else {
-          return error(line.number, "unexpected '" + std::string(f[i]) + "' (expected activation=A or default)");
+          return error(line.number, "expected activation=A, default or replace, found '" + std::string(f[i]) + "'");
         }
       }
+      if (const auto it = defined_at.find(name); it != defined_at.end())
+        return error(line.number, "profile '" + name + "' is already defined at line " + std::to_string(it->second));
+      const std::optional<size_t> existing = existing_index(name);
+      if (replace) {
+        if (!existing)
+          return error(line.number, "expected the name of a known profile after 'replace', found '" + name + "'");
+        if (profiles_[*existing].archetype != *archetype)
+          return error(line.number, "profile '" + name + "' is a " +
+                                        std::string(ExpressionName(profiles_[*existing].archetype)) +
+                                        " profile; a replacement must keep its archetype, found " +
+                                        std::string(ExpressionName(*archetype)));
+        entry.replaces = existing;
+      } else {
+        if (ExpressionByName(name) || name == "neutral")
+          return error(line.number, "profile name '" + name +
+                                        "' is an archetype's name; choose another, or add 'replace' to change it");
+        if (existing)
+          return error(line.number, "profile '" + name + "' is already defined (" + profiles_[*existing].source +
+                                        "); add 'replace' to change it");
+      }
+      if (parsed.size() + profiles_.size() >= kMaxProfiles)
+        return error(line.number, "more than " + std::to_string(kMaxProfiles) + " profiles");
       defined_at[name] = line.number;
-      parsed.push_back(std::move(profile));
+      parsed.push_back(std::move(entry));
       continue;
     }
-    if (parsed.empty()) return error(line.number, "FAP range before any 'profile NAME ARCHETYPE' line");
-    if (f.size() != 3) return error(line.number, "expected 'FAP LOW HIGH' (FAP number 3..68 or name)");
+    if (parsed.empty())
+      return error(line.number, "FAP range before any 'profile NAME ARCHETYPE' line (expected a profile line, found '" +
+                                    std::string(f[0]) + "')");
+    if (f.size() != 3)
+      return error(line.number, "expected 'FAP LOW HIGH' (FAP number 3..68 or name), found " +
+                                    std::to_string(f.size()) + " field(s)");
     const auto fap = ParseLowLevelFap(f[0]);
-    if (!fap) return error(line.number, "'" + std::string(f[0]) + "' is not a low-level FAP (3..68 or its name)");
+    if (!fap)
+      return error(line.number, "'" + std::string(f[0]) + "' is not a low-level FAP (expected 3..68 or its name)");
     const auto low = ParseDouble(f[1]);
     const auto high = ParseDouble(f[2]);
-    if (!low || !high) return error(line.number, "LOW and HIGH must be numbers");
-    if (*low > *high) return error(line.number, "LOW is greater than HIGH");
+    if (!low || !high)
+      return error(line.number, "LOW and HIGH must be numbers (expected 'FAP LOW HIGH', found '" +
+                                    std::string(f[1]) + " " + std::string(f[2]) + "')");
+    if (*low > *high)
+      return error(line.number, "LOW is greater than HIGH (expected LOW <= HIGH, found " + std::string(f[1]) + " > " +
+                                    std::string(f[2]) + ")");
     if (std::abs(*low) > kMaxRangeMagnitude || std::abs(*high) > kMaxRangeMagnitude)
       return error(line.number, "range beyond +-100000 FAP units");
     if (!Fap(*fap).bidirectional && *low < 0 && *high > 0)
       return error(line.number,
                    std::string(Fap(*fap).name) + " is unidirectional: its range must not contain both signs");
-    Profile& profile = parsed.back();
+    Profile& profile = parsed.back().profile;
     if (profile.find(*fap))
       return error(line.number, std::string(Fap(*fap).name) + " appears twice in profile '" + profile.name + "'");
     profile.ranges.push_back({*fap, *low, *high});
     std::sort(profile.ranges.begin(), profile.ranges.end(),
               [](const FapRange& x, const FapRange& y) { return x.fap < y.fap; });
   }
-  for (const Profile& profile : parsed)
-    if (profile.ranges.empty())
-      return ParseError(profile.source + ": profile '" + profile.name + "' has no FAP ranges");
+  for (const Parsed& entry : parsed)
+    if (entry.profile.ranges.empty())
+      return ParseError(entry.profile.source + ": profile '" + entry.profile.name +
+                        "' has no FAP ranges (expected 'FAP LOW HIGH' lines after it)");
 
-  const size_t base = profiles_.size();
-  for (Profile& profile : parsed) profiles_.push_back(std::move(profile));
-  for (const auto& [index, archetype] : new_primaries) primary_[static_cast<size_t>(archetype)] = base + index;
+  for (Parsed& entry : parsed) {
+    size_t index = profiles_.size();
+    if (entry.replaces) {
+      index = *entry.replaces;
+      profiles_[index] = std::move(entry.profile);
+    } else {
+      profiles_.push_back(std::move(entry.profile));
+    }
+    if (entry.make_primary) primary_[static_cast<size_t>(profiles_[index].archetype)] = index;
+  }
   return Status::Ok();
 }
 

@@ -39,9 +39,20 @@ struct FapStatistic {
   double stddev = 0;
 };
 
+// How to read Table 3's raise_b_midlip (F5) column. Table 2 defines its feature f4 = D4neutral - D4
+// (nose to lower lip), which is positive when the lip rises, FAP 5's own direction; but the printed
+// numbers behave like the opposite: surprise +543 beside a jaw dropped by 885, fear +218 beside 291,
+// disgust -177 where disgust raises the lower lip. The same group's second surprise profile
+// (PublishedProfiles) has F5 = [-792, -700], and the real labelled tracks agree (README §7).
+//  * kAsPrinted: the numbers as printed (the default; what `fba synth` has always animated);
+//  * kPhysical: F5's mean negated (the lip moves down with the jaw in fear and surprise).
+enum class LowerLipReading { kAsPrinted, kPhysical };
+
 // Converts a Table 3 feature statistic (the paper's f_i of Table 2) to the FAP's own sign.
-// Every row follows its FAP's positive direction except the eyelids, see profile.cpp.
-FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev);
+// Every row follows its FAP's positive direction except the eyelids, see profile.cpp (and F5
+// under LowerLipReading::kPhysical).
+FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev,
+                                   LowerLipReading lower_lip = LowerLipReading::kAsPrinted);
 
 // Eqs. (1)/(2): [m - s, m + s] for a bidirectional FAP; [0, m + s] (m > 0) or [m - s, 0]
 // (m < 0) for a unidirectional one (fba::Fap(n).bidirectional).
@@ -49,7 +60,7 @@ FapRange InitialRange(int fap, FapStatistic statistic);
 
 // The default profile of an archetype: every FAP with numbers in Table 3, at its initial range,
 // with the archetype's activation.
-Profile DefaultProfile(int archetype);
+Profile DefaultProfile(int archetype, LowerLipReading lower_lip = LowerLipReading::kAsPrinted);
 
 // Every range multiplied by factor (> 0): the paper's same-category rule X_Y = (a_Y / a_X) X_X.
 Profile ScaleProfile(const Profile& profile, double factor);
@@ -58,14 +69,16 @@ Profile ScaleProfile(const Profile& profile, double factor);
 // a FAP missing from one profile counted as [0, 0].
 Profile BlendProfiles(const Profile& a, double weight_a, const Profile& b, double weight_b);
 
-// All profiles known to a run: the six defaults, then the user's. Each archetype has a primary
-// profile (the default unless a user profile is marked `default`), which is the one intermediate
-// expressions are derived from.
+// All profiles known to a run: the six defaults, the published alternatives (PublishedProfiles:
+// the second surprise profile), then the user's. Each archetype has a primary profile (the default
+// unless a user profile is marked `default`), which is the one intermediate expressions are derived
+// from. Synthesis animates the primary; recognition matches every profile of an archetype.
 class ProfileSet {
  public:
-  ProfileSet();
+  explicit ProfileSet(LowerLipReading lower_lip = LowerLipReading::kAsPrinted);
 
-  // Adds the profiles of a profile file (format in synthesis/README.md).
+  // Adds the profiles of a profile file (format in synthesis/README.md); a profile marked
+  // `replace` changes the known profile of that name (a Table 3 default included) in place.
   Status LoadText(std::string_view text, std::string_view source_name);
 
   const Profile& Primary(int archetype) const;
