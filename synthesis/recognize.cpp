@@ -11,6 +11,7 @@ namespace fba::synthesis {
 namespace {
 
 constexpr int kGoldenIterations = 40;  // shrinks the bracket by 0.618^40 ~ 4e-9
+constexpr int kBlendSteps = 10;        // blends at secondary weights 0.1, 0.2, ..., 0.9
 
 double RampOf(double low, double high) { return std::max(0.5 * (high - low), 0.5); }
 
@@ -60,29 +61,72 @@ Result<Recognizer> Recognizer::Create(const ProfileSet& profiles, const WordTabl
   return Recognizer(profiles, words, options);
 }
 
+void Recognizer::Compile(const Profile& profile, Candidate candidate) {
+  CompiledProfile compiled;
+  compiled.archetype = candidate.archetype;
+  compiled.activation = candidate.activation;
+  for (const FapRange& range : profile.ranges) {
+    CompiledRange c;
+    c.fap = range.fap;
+    // A counterpart stands in only when the profile does not hold it itself.
+    const int counterpart = LipCounterpart(range.fap);
+    c.stand_in = options_.lip_stand_ins && counterpart && !profile.find(counterpart) ? counterpart : 0;
+    c.low = range.low;
+    c.high = range.high;
+    c.ramp = RampOf(range.low, range.high);
+    c.centre = range.mid();
+    const double length = std::max(range.length(), 1.0);
+    c.inv_length_sq = 1.0 / (length * length);
+    compiled.ranges.push_back(c);
+    expressive_faps_.set(static_cast<size_t>(c.fap - 1));
+    if (c.stand_in) expressive_faps_.set(static_cast<size_t>(c.stand_in - 1));
+  }
+  compiled_.push_back(std::move(compiled));
+  candidates_.push_back(std::move(candidate));
+}
+
 Recognizer::Recognizer(const ProfileSet& profiles, const WordTable& words, const RecognizerOptions& options)
     : profiles_(profiles), words_(words), options_(options) {
-  for (const Profile& profile : profiles_.all()) {
-    CompiledProfile compiled;
-    compiled.archetype = profile.archetype;
-    compiled.activation = profile.activation;
-    for (const FapRange& range : profile.ranges) {
-      CompiledRange c;
-      c.fap = range.fap;
-      // A counterpart stands in only when the profile does not hold it itself.
-      const int counterpart = LipCounterpart(range.fap);
-      c.stand_in = options_.lip_stand_ins && counterpart && !profile.find(counterpart) ? counterpart : 0;
-      c.low = range.low;
-      c.high = range.high;
-      c.ramp = RampOf(range.low, range.high);
-      c.centre = range.mid();
-      const double length = std::max(range.length(), 1.0);
-      c.inv_length_sq = 1.0 / (length * length);
-      compiled.ranges.push_back(c);
-      expressive_faps_.set(static_cast<size_t>(c.fap - 1));
-      if (c.stand_in) expressive_faps_.set(static_cast<size_t>(c.stand_in - 1));
+  const auto& all = profiles_.all();
+  for (size_t i = 0; i < all.size(); ++i) {
+    Candidate candidate;
+    candidate.name = all[i].name;
+    candidate.archetype = all[i].archetype;
+    candidate.profile = static_cast<int>(i);
+    candidate.activation = all[i].activation;
+    Compile(all[i], candidate);
+  }
+  if (options_.wheel_blends) {
+    // Neighbouring archetypes in wheel order; each blend exactly as ResolveEmotion makes it for an
+    // angle between them, per unit of activation: w_P (a / a_P) P + w_S (a / a_S) S at a = 1.
+    std::array<int, kNumArchetypes> order = {1, 2, 3, 4, 5, 6};
+    std::sort(order.begin(), order.end(),
+              [&](int x, int y) { return ArchetypeAngle(x, options_.angles) < ArchetypeAngle(y, options_.angles); });
+    for (size_t k = 0; k < order.size(); ++k) {
+      const int below = order[k], above = order[(k + 1) % order.size()];
+      const double from = ArchetypeAngle(below, options_.angles);
+      double span = ArchetypeAngle(above, options_.angles) - from;
+      if (span <= 0) span += 360;
+      if (span <= 2 * kCategoryHalfBand) continue;  // the two bands touch: no blend between them
+      const Profile& p = profiles_.Primary(below);
+      const Profile& q = profiles_.Primary(above);
+      for (int step = 1; step < kBlendSteps; ++step) {
+        const double w = static_cast<double>(step) / kBlendSteps;
+        Candidate candidate;
+        candidate.primary = below;
+        candidate.secondary = above;
+        candidate.secondary_weight = w;
+        candidate.archetype = w > 0.5 ? above : below;
+        candidate.activation = 1;
+        candidate.angle = std::fmod(from + kCategoryHalfBand + w * (span - 2 * kCategoryHalfBand), 360.0);
+        char name[96];
+        std::snprintf(name, sizeof name, "%s+%s %.2f", std::string(ExpressionName(below)).c_str(),
+                      std::string(ExpressionName(above)).c_str(), w);
+        candidate.name = name;
+        Compile(BlendProfiles(ScaleProfile(p, 1 / p.activation), 1 - w, ScaleProfile(q, 1 / q.activation), w),
+                candidate);
+      }
     }
-    compiled_.push_back(std::move(compiled));
   }
   const auto& all_words = words_.all();
   for (size_t i = 0; i < all_words.size(); ++i) {
@@ -108,9 +152,9 @@ int Recognizer::NearestWord(int archetype, double activation) const {
   return best;
 }
 
-ProfileMatch Recognizer::Match(size_t profile_index, const FapFrame& frame) const {
-  if (profile_index >= compiled_.size()) return {};
-  return MatchCompiled(compiled_[profile_index], frame);
+ProfileMatch Recognizer::Match(size_t candidate, const FapFrame& frame) const {
+  if (candidate >= compiled_.size()) return {};
+  return MatchCompiled(compiled_[candidate], frame);
 }
 
 // The degree of a profile scaled to activation a is prod_j mu_j(G_j) with every range multiplied
@@ -199,6 +243,16 @@ ProfileMatch Recognizer::MatchCompiled(const CompiledProfile& profile, const Fap
   return match;
 }
 
+// The order of matches: the higher degree; on equal degrees a profile before a blend (the simpler
+// explanation), then the one with more FAPs measured (the more evidence), then the earlier.
+bool Recognizer::Better(const ProfileMatch& a, size_t a_index, const ProfileMatch& b, size_t b_index) const {
+  if (a.degree != b.degree) return a.degree > b.degree;
+  const bool a_profile = candidates_[a_index].profile >= 0, b_profile = candidates_[b_index].profile >= 0;
+  if (a_profile != b_profile) return a_profile;
+  if (a.measured != b.measured) return a.measured > b.measured;
+  return a_index < b_index;
+}
+
 FrameRecognition Recognizer::Recognize(const FapFrame& frame) const {
   FrameRecognition out;
   std::array<ProfileMatch, kNumArchetypes + 1> best{};
@@ -212,8 +266,7 @@ FrameRecognition Recognizer::Recognize(const FapFrame& frame) const {
         static_cast<double>(match.measured) < options_.min_measured_fraction * static_cast<double>(match.size))
       continue;  // too little of the profile was measured to judge it
     const auto a = static_cast<size_t>(profile.archetype);
-    if (best_index[a] < 0 || match.degree > best[a].degree ||
-        (match.degree == best[a].degree && match.measured > best[a].measured)) {
+    if (best_index[a] < 0 || Better(match, k, best[a], static_cast<size_t>(best_index[a]))) {
       best[a] = match;
       best_index[a] = static_cast<int>(k);
     }
@@ -223,13 +276,12 @@ FrameRecognition Recognizer::Recognize(const FapFrame& frame) const {
     out.belief[i] = best[i].degree;
     if (best_index[i] < 0 || best[i].degree <= 0) continue;
     const auto top = static_cast<size_t>(out.top);
-    if (out.top == 0 || best[i].degree > best[top].degree ||
-        (best[i].degree == best[top].degree && best[i].measured > best[top].measured))
+    if (out.top == 0 || Better(best[i], static_cast<size_t>(best_index[i]), best[top], static_cast<size_t>(best_index[top])))
       out.top = a;
   }
   if (out.top == 0) return out;
   const auto top = static_cast<size_t>(out.top);
-  out.profile = best_index[top];
+  out.candidate = best_index[top];
   out.activation = best[top].activation;
   out.measured = best[top].measured;
   out.profile_size = best[top].size;
@@ -282,7 +334,7 @@ std::vector<RecognisedSegment> SegmentLabels(const std::vector<FrameRecognition>
       if (shown) belief_sum += f.belief[static_cast<size_t>(shown)];
       if (segment.label != kNone && f.label == segment.label) {
         activations.push_back(f.activation);
-        ++profile_votes[f.profile];
+        ++profile_votes[f.candidate];
       }
     }
     segment.belief = belief_sum / static_cast<double>(segment.last - segment.first + 1);
@@ -290,7 +342,7 @@ std::vector<RecognisedSegment> SegmentLabels(const std::vector<FrameRecognition>
     std::sort(activations.begin(), activations.end());
     const size_t n = activations.size();
     segment.activation = n % 2 ? activations[n / 2] : 0.5 * (activations[n / 2 - 1] + activations[n / 2]);
-    segment.profile = std::max_element(profile_votes.begin(), profile_votes.end(), [](const auto& a, const auto& b) {
+    segment.candidate = std::max_element(profile_votes.begin(), profile_votes.end(), [](const auto& a, const auto& b) {
                         return a.second < b.second;
                       })->first;
     segment.word = recognizer.NearestWord(segment.label, segment.activation);

@@ -18,6 +18,9 @@
 //  * Intermediate emotions are the archetype's profiles scaled by a / a_profile (paper §4.1), so
 //    each profile is matched at the activation a in [1, 7] that maximises its degree (an exact
 //    1-D search, see ProfileMatch); an archetype's belief is the best degree of its profiles.
+//  * Emotions between two neighbouring archetypes of the wheel are the synthesis layer's blends of
+//    their profiles (synthesis.md §3); with `wheel_blends`, blends at secondary weights 0.1..0.9
+//    take part too, each labelled with its larger share's archetype.
 //  * "none" when the best belief is below the threshold, or when no profile had at least half of
 //    its FAPs measured (such profiles take no part).
 #pragma once
@@ -60,7 +63,8 @@ struct RecognizerOptions {
   // A profile takes part only when at least this share of its FAPs was measured.
   double min_measured_fraction = 0.5;
   bool lip_stand_ins = true;  // LipCounterpart for missing lip FAPs
-  AngleSet angles = AngleSet::kWhissell;  // which words belong to a category (emotion_resolve.h)
+  AngleSet angles = AngleSet::kWhissell;  // word categories and wheel neighbours (emotion_resolve.h)
+  bool wheel_blends = true;               // match the blends of neighbouring archetypes too
   // Segments: a new label must hold this long before it starts a segment (at least 2 frames),
   // so one noisy frame never splits a segment.
   double hysteresis_seconds = 0.1;
@@ -76,13 +80,26 @@ struct ProfileMatch {
 
 inline constexpr int kNone = 0;  // the label of a frame no profile matches
 
+// What the recognizer matches: every profile of the set (candidates 0..N-1 are ProfileSet::all()
+// in order), then the wheel blends.
+struct Candidate {
+  std::string name;       // the profile's name, or "fear+sadness 0.30" for a blend
+  int archetype = 0;      // the label it gives: its archetype, or the larger share's
+  int profile = -1;       // index into ProfileSet::all(); -1 for a blend
+  double activation = 0;  // the activation its ranges stand for (1 for a blend: ranges per unit)
+  // A blend: its two archetypes (below and above on the wheel), the share of the second, and the
+  // wheel angle that resolves to it (ResolveEmotion with that angle gives the same ranges).
+  int primary = 0, secondary = 0;
+  double secondary_weight = 0, angle = 0;
+};
+
 struct FrameRecognition {
   std::array<double, kNumArchetypes + 1> belief{};  // [1..6]: best degree of the archetype's profiles
   int top = 0;        // the archetype with the highest belief (0: no profile could take part)
   int label = kNone;  // top if it passes the threshold, else kNone
-  int profile = -1;   // index into ProfileSet::all() of top's best profile; -1 if none
+  int candidate = -1;  // index into Recognizer::candidates() of top's best match; -1 if none
   double activation = 0;
-  int measured = 0, profile_size = 0;  // of that profile
+  int measured = 0, profile_size = 0;  // of that candidate
   int word = -1;                       // index into WordTable::all(): nearest word of top's category
 };
 
@@ -90,7 +107,7 @@ struct FrameRecognition {
 struct RecognisedSegment {
   size_t first = 0, last = 0;  // frame indices, inclusive
   int label = kNone;
-  int profile = -1;        // the profile most frames of the segment matched best (-1 for none)
+  int candidate = -1;      // the candidate most frames of the segment matched best (-1 for none)
   double belief = 0;       // mean belief of the label (for none: of the top archetype)
   double activation = 0;   // median activation of the frames carrying the label (0 for none)
   int word = -1;           // nearest word of the category at that activation
@@ -111,9 +128,10 @@ class Recognizer {
 
   // One frame: low-level values where the mask is set (FAPs 1 and 2 are ignored).
   FrameRecognition Recognize(const FapFrame& frame) const;
-  // One profile against one frame (for tests and the report).
-  ProfileMatch Match(size_t profile_index, const FapFrame& frame) const;
+  // One candidate against one frame (for tests and the report).
+  ProfileMatch Match(size_t candidate, const FapFrame& frame) const;
 
+  const std::vector<Candidate>& candidates() const { return candidates_; }
   const ProfileSet& profiles() const { return profiles_; }
   const WordTable& words() const { return words_; }
   const RecognizerOptions& options() const { return options_; }
@@ -140,7 +158,11 @@ class Recognizer {
   ProfileSet profiles_;
   WordTable words_;
   RecognizerOptions options_;
-  std::vector<CompiledProfile> compiled_;
+  void Compile(const Profile& profile, Candidate candidate);
+  bool Better(const ProfileMatch& a, size_t a_index, const ProfileMatch& b, size_t b_index) const;
+
+  std::vector<Candidate> candidates_;
+  std::vector<CompiledProfile> compiled_;  // one per candidate
   FapMask expressive_faps_;
   // Per archetype: (activation, word index) ascending.
   std::array<std::vector<std::pair<double, int>>, kNumArchetypes + 1> category_words_;

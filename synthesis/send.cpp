@@ -13,14 +13,23 @@ constexpr double kMaxRampSeconds = 5;
 
 int32_t RoundToInt(double v) { return static_cast<int32_t>(std::floor(v + 0.5)); }
 
-// The request that resolves to this profile: the archetype's name for its primary profile, the
-// profile's own name otherwise. (A Table 3 default that a user's `default` profile displaced from
-// primary shares its archetype's name, so it resolves to the primary; such a segment is sent with
-// the primary profile.)
-std::string RequestName(const ProfileSet& profiles, int index) {
-  const Profile& profile = profiles.all()[static_cast<size_t>(index)];
-  if (&profiles.Primary(profile.archetype) == &profile) return std::string(ExpressionName(profile.archetype));
-  return profile.name;
+// The request that resolves to a candidate: the archetype's name for its primary profile, the
+// profile's own name for another, the wheel angle for a blend. (A Table 3 default that a user's
+// `default` profile displaced from primary shares its archetype's name, so it resolves to the
+// primary; such a segment is sent with the primary profile.)
+EmotionRequest RequestFor(const Recognizer& recognizer, int index, double activation) {
+  const Candidate& candidate = recognizer.candidates()[static_cast<size_t>(index)];
+  EmotionRequest request;
+  request.activation = activation;
+  if (candidate.profile < 0) {
+    request.angle = candidate.angle;
+    return request;
+  }
+  const ProfileSet& profiles = recognizer.profiles();
+  const Profile& profile = profiles.all()[static_cast<size_t>(candidate.profile)];
+  request.name = &profiles.Primary(profile.archetype) == &profile ? std::string(ExpressionName(profile.archetype))
+                                                                   : profile.name;
+  return request;
 }
 
 }  // namespace
@@ -48,13 +57,13 @@ Timeline SegmentsToTimeline(const TrackRecognition& recognition, size_t frame_co
   const double fps = recognition.fps;
   if (frame_count == 0 || !(fps > 0)) return timeline;
   for (const RecognisedSegment& segment : recognition.segments) {
-    if (segment.label == kNone || segment.profile < 0) continue;
+    if (segment.label == kNone || segment.candidate < 0) continue;
     const double start = static_cast<double>(segment.first) / fps;
     const double end = static_cast<double>(segment.last + 1) / fps;
     const double ramp = std::min(ramp_seconds, end - start);
     Keyframe key;
-    key.emotion.name = RequestName(recognizer.profiles(), segment.profile);
-    key.emotion.activation = std::clamp(segment.activation, kMinRecognisedActivation, kMaxRecognisedActivation);
+    key.emotion = RequestFor(recognizer, segment.candidate,
+                             std::clamp(segment.activation, kMinRecognisedActivation, kMaxRecognisedActivation));
     // Ramps centred on the segment's edges; a segment at the track's start or end is up there at once.
     if (segment.first == 0) {
       key.time = 0;

@@ -14,6 +14,7 @@
 #include "tools/bench_inputs.h"
 #include "tools/bench_report.h"
 #include "tools/commands.h"
+#include "tools/recognition_bench.h"
 
 namespace fba::cli {
 namespace {
@@ -25,6 +26,9 @@ struct BenchArgs {
   std::string size = "256x256";
   bool no_render = false, no_timing = false;
   std::string csv, sizes_csv, plot;
+  bool recognition = false;
+  std::string corpus, lower_lip = "printed";
+  bool no_wheel_blends = false;
 };
 
 void ParseSize(const std::string& text, bench::BenchOptions& options) {
@@ -49,7 +53,25 @@ void Write(const std::string& path, const std::string& text, const char* what) {
   if (path != "-") std::fprintf(stderr, "fba bench: wrote %s %s\n", what, path.c_str());
 }
 
+// `fba bench --recognition`: the recognition benchmark (tools/recognition_bench.h).
+void RunRecognitionBench(const BenchArgs& args) {
+  bench::RecognitionBenchOptions options;
+  options.corpus_dir = args.corpus;
+  options.timing = !args.no_timing;
+  options.wheel_blends = !args.no_wheel_blends;
+  options.lower_lip =
+      args.lower_lip == "physical" ? synthesis::LowerLipReading::kPhysical : synthesis::LowerLipReading::kAsPrinted;
+  const bench::RecognitionBenchResult result = ValueOrThrow(bench::RunRecognitionBench(options));
+  if (args.csv != "-" && args.plot != "-") {
+    std::fputs(result.report.c_str(), stdout);
+    if (options.timing) std::printf("speed: %.0f frames/s (Recognizer::Recognize, one thread, CPU time)\n", result.frames_per_second);
+  }
+  if (!args.csv.empty()) Write(args.csv, result.csv, "CSV");
+  if (!args.plot.empty()) Write(args.plot, result.svg, "plot");
+}
+
 void RunBench(const BenchArgs& args) {
+  if (args.recognition) return RunRecognitionBench(args);
   CheckSweep(args);
   bench::BenchOptions options;
   options.render = !args.no_render;
@@ -110,6 +132,12 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--sizes-csv", args->sizes_csv,
                   "write only the deterministic size columns (the committed tools/data/bench_default.csv)");
   cmd->add_option("--plot", args->plot, "write the rate-distortion curves as SVG");
+  cmd->add_flag("--recognition", args->recognition,
+                "the recognition benchmark instead (closed loop, threshold table, --corpus real tracks)");
+  cmd->add_option("--corpus", args->corpus, "with --recognition: folder holding xface/ and catalan/ .fap files");
+  cmd->add_option("--lower-lip", args->lower_lip, "with --recognition: printed (default) or physical F5 reading")
+      ->check(CLI::IsMember({"printed", "physical"}));
+  cmd->add_flag("--no-wheel-blends", args->no_wheel_blends, "with --recognition: match the profiles only");
   cmd->callback([args] { RunBench(*args); });
 }
 

@@ -25,8 +25,12 @@ struct EmotionSources {
   std::vector<std::string> profile_files;
   std::vector<std::string> word_files;
   std::string angles = "whissell";
+  std::string lower_lip = "printed";
 
   void AddTo(CLI::App* command) {
+    command->add_option("--lower-lip", lower_lip,
+                        "Table 3's raise_b_midlip sign: printed (default) or physical (synthesis/README.md)")
+        ->check(CLI::IsMember({"printed", "physical"}));
     command->add_option("--profiles", profile_files, "profile file(s) adding profiles (synthesis/README.md)");
     command->add_option("--words", word_files, "word file(s) adding or overriding emotion words");
     command->add_option("--angles", angles, "archetype angles on the emotion wheel: whissell (default) or grid")
@@ -37,6 +41,9 @@ struct EmotionSources {
       ThrowIfError(profiles.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
     for (const std::string& path : word_files)
       ThrowIfError(words.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
+  }
+  syn::LowerLipReading lower_lip_reading() const {
+    return lower_lip == "physical" ? syn::LowerLipReading::kPhysical : syn::LowerLipReading::kAsPrinted;
   }
   syn::AngleSet angle_set() const { return angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell; }
 };
@@ -66,7 +73,7 @@ std::string Fixed(double value, int decimals) {
 void RunSynth(const SynthArgs& args) {
   const int modes = !args.timeline_path.empty() + !args.emotion.empty() + args.angle.has_value() + args.mixed;
   if (modes != 1) throw CliError("synth: give exactly one of TIMELINE, --emotion NAME, --angle DEG or --mixed");
-  syn::ProfileSet profiles;
+  syn::ProfileSet profiles(args.sources.lower_lip_reading());
   syn::WordTable words;
   args.sources.Load(profiles, words);
 
@@ -139,7 +146,7 @@ void PrintProfile(const syn::ResolvedEmotion& emotion) {
 }
 
 void RunProfiles(const ProfilesArgs& args) {
-  syn::ProfileSet profiles;
+  syn::ProfileSet profiles(args.sources.lower_lip_reading());
   syn::WordTable words;
   args.sources.Load(profiles, words);
   const syn::EmotionContext context{profiles, words, args.sources.angle_set()};

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "synthesis/synthesize.h"
 
@@ -72,7 +73,7 @@ TEST(Recognize, EveryArchetypeAtTheMiddleOfItsRangesIsItself) {
     const FrameRecognition r = recognizer.Recognize(MiddleOf(recognizer.profiles().Primary(a)));
     EXPECT_EQ(r.label, a) << ExpressionName(a);
     EXPECT_DOUBLE_EQ(r.belief[static_cast<size_t>(a)], 1.0);
-    EXPECT_EQ(r.profile, IndexOf(recognizer, std::string(ExpressionName(a))));
+    EXPECT_EQ(r.candidate, IndexOf(recognizer, std::string(ExpressionName(a))));
     EXPECT_EQ(r.measured, r.profile_size);
     // The middle of every range is best centred at the profile's own activation.
     EXPECT_NEAR(r.activation, ArchetypeActivation(a), 0.02) << ExpressionName(a);
@@ -121,11 +122,11 @@ TEST(Recognize, AbsentFapsAreLeftOutNotCountedAsZero) {
   EXPECT_EQ(r.label, kAnger);
   EXPECT_DOUBLE_EQ(r.belief[kAnger], 1.0);
   EXPECT_EQ(r.measured, static_cast<int>(anger.ranges.size()) - 1);
-  // ...whereas a measured 0 there counts against it (0 lies outside anger's [22, 124]).
+  // ...whereas a measured 0 there counts against the profile (0 lies outside anger's [22, 124]).
   frame.set(4, 0);
-  r = recognizer.Recognize(frame);
-  EXPECT_LT(r.belief[kAnger], 1.0);
-  EXPECT_EQ(r.measured, static_cast<int>(anger.ranges.size()));
+  const ProfileMatch match = recognizer.Match(static_cast<size_t>(IndexOf(recognizer, "anger")), frame);
+  EXPECT_LT(match.degree, 1.0);
+  EXPECT_EQ(match.measured, static_cast<int>(anger.ranges.size()));
 }
 
 TEST(Recognize, OuterLipStandsInForAMissingInnerLipFap) {
@@ -160,7 +161,7 @@ TEST(Recognize, NoneBelowTheThresholdOrWithTooFewFapsMeasured) {
   const FrameRecognition empty = recognizer.Recognize(FapFrame{});
   EXPECT_EQ(empty.top, 0);
   EXPECT_EQ(empty.label, kNone);
-  EXPECT_EQ(empty.profile, -1);
+  EXPECT_EQ(empty.candidate, -1);
 }
 
 TEST(Recognize, ThresholdAndOptionsOutsideTheirRangeAreRefused) {
@@ -183,8 +184,44 @@ TEST(Recognize, TheSecondSurpriseProfileTakesPart) {
   const Profile& profile = recognizer.profiles().all()[static_cast<size_t>(open)];
   const FrameRecognition r = recognizer.Recognize(MiddleOf(profile));
   EXPECT_EQ(r.label, kSurprise);
-  EXPECT_EQ(r.profile, open);
+  EXPECT_EQ(r.candidate, open);
   EXPECT_NEAR(r.activation, ArchetypeActivation(kSurprise), 0.01);
+}
+
+TEST(Recognize, WheelBlendsRecogniseWordsBetweenTwoArchetypes) {
+  const Recognizer recognizer = MakeRecognizer();
+  RecognizerOptions profiles_only;
+  profiles_only.wheel_blends = false;
+  const Recognizer plain = MakeRecognizer(profiles_only);
+  ASSERT_GT(recognizer.candidates().size(), recognizer.profiles().all().size());
+  EXPECT_EQ(plain.candidates().size(), plain.profiles().all().size());
+  // hopeful (4.7, 298 deg): 0.162 anger + 0.838 joy, as fba synth animates it.
+  const ProfileSet profiles;
+  const WordTable words;
+  EmotionRequest request;
+  request.name = "hopeful";
+  const auto hopeful = ResolveEmotion(request, {profiles, words, AngleSet::kWhissell});
+  ASSERT_TRUE(hopeful.ok());
+  const FapFrame frame = MiddleOf(hopeful->profile);
+  const FrameRecognition r = recognizer.Recognize(frame);
+  EXPECT_EQ(r.label, kJoy);  // the larger share
+  ASSERT_GE(r.candidate, 0);
+  const Candidate& c = recognizer.candidates()[static_cast<size_t>(r.candidate)];
+  EXPECT_EQ(c.profile, -1);
+  EXPECT_EQ(c.primary, kAnger);
+  EXPECT_EQ(c.secondary, kJoy);
+  EXPECT_NEAR(c.secondary_weight, 0.838, 0.15);  // a grid step of 0.1; neighbouring steps overlap
+  EXPECT_NEAR(r.activation, 4.7, 0.5);
+  EXPECT_GT(r.belief[kJoy], plain.Recognize(frame).belief[kJoy]);
+  // The blend's angle resolves back to the same blend.
+  EmotionRequest back;
+  back.angle = c.angle;
+  back.activation = 1;
+  const auto resolved = ResolveEmotion(back, {profiles, words, AngleSet::kWhissell});
+  ASSERT_TRUE(resolved.ok());
+  char shares[64];
+  std::snprintf(shares, sizeof shares, "between anger and joy: %.3f", 1 - c.secondary_weight);
+  EXPECT_NE(resolved->rule.find(shares), std::string::npos) << resolved->rule;
 }
 
 TEST(Recognize, NearestWordOfTheCategory) {

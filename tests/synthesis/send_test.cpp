@@ -165,7 +165,7 @@ TEST(Send, SegmentsBecomeKeyframesWithCentredRamps) {
   Fixture f;
   TrackRecognition recognition = f.recognition;
   recognition.segments = {{0, 24, kNone}, {25, 74, kJoy, 0, 1.0, 5.0, -1}, {75, 99, kNone}};
-  recognition.segments[1].profile = 0;  // joy's default profile
+  recognition.segments[1].candidate = 0;  // joy's default profile
   const Timeline timeline = SegmentsToTimeline(recognition, 100, f.recognizer, 0.2);
   ASSERT_EQ(timeline.keys.size(), 1u);
   const Keyframe& key = timeline.keys[0];

@@ -1,0 +1,52 @@
+// `fba bench --recognition`: how well the profiles, inverted, recognise what they synthesise, and
+// what they say about real labelled FAP tracks (synthesis/README.md §7 gives the definitions).
+//
+//  * Closed loop: every archetype at its own activation and at activations 2..7, and every word of
+//    the word table with a published activation, synthesised (onset, apex, offset between neutral
+//    stretches) at several seeds, reduced to the FAPs the feature-point analysis measures (Table 2,
+//    which are exactly Table 3's FAPs), with Gaussian noise in FAP units equivalent to landmark
+//    noise of sigma pixels on the default face rendered at 512 x 512, then recognised frame by frame.
+//  * The threshold: the calibration seeds give the table of neutral frames called "none" and apex
+//    frames recognised right against the threshold, and the documented rule picks one.
+//  * Real tracks: the per-file majority label and the frames per label of .fap files under a folder.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fba/status.h"
+#include "synthesis/profile.h"
+
+namespace fba::bench {
+
+struct RecognitionBenchOptions {
+  std::vector<uint64_t> seeds = {1, 2, 3};         // the measured (test) seeds
+  std::vector<uint64_t> calibration_seeds = {101};  // the seeds the threshold is chosen on
+  std::vector<double> noise_px = {0, 1, 2};
+  double calibration_noise_px = 1;  // the threshold rule is applied at this noise
+  std::string corpus_dir;           // folder with xface/ and catalan/ .fap files; empty: none
+  bool timing = true;
+  synthesis::LowerLipReading lower_lip = synthesis::LowerLipReading::kAsPrinted;
+  bool wheel_blends = true;
+};
+
+// Pixels per FAP unit of each FAPU on the default face rendered at size x size with the framing
+// camera (fba/render): IRISD, ES, ENS, MNS, MW in that order.
+struct FapUnitPixels {
+  double irisd = 0, es = 0, ens = 0, mns = 0, mw = 0;
+};
+FapUnitPixels DefaultFacePixelsPerUnit(int size);
+
+struct RecognitionBenchResult {
+  // Long form: table,set,noise_px,row,column,value (set: "test" or "calibration").
+  std::string csv;
+  std::string svg;
+  std::string report;            // the readable tables for stdout
+  double chosen_threshold = 0;   // what the rule picks from the calibration table
+  double frames_per_second = 0;  // Recognizer::Recognize, one thread (0 without timing)
+};
+
+Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions& options);
+
+}  // namespace fba::bench
