@@ -208,9 +208,9 @@ Status ProfileSet::LoadText(std::string_view text, std::string_view source_name)
         if (!existing)
           return error(line.number, "expected the name of a known profile after 'replace', found '" + name + "'");
         if (profiles_[*existing].archetype != *archetype)
-          return error(line.number, "profile '" + name + "' is a " +
+          return error(line.number, "profile '" + name + "' is of archetype " +
                                         std::string(ExpressionName(profiles_[*existing].archetype)) +
-                                        " profile; a replacement must keep its archetype, found " +
+                                        "; a replacement must keep it, found " +
                                         std::string(ExpressionName(*archetype)));
         entry.replaces = existing;
       } else {

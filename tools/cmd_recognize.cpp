@@ -13,6 +13,7 @@
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "synthesis/recognize.h"
+#include "synthesis/send.h"
 #include "synthesis/text_lines.h"
 #include "tools/commands.h"
 #include "tools/recognition_report.h"
@@ -33,6 +34,7 @@ struct RecognizeArgs {
   std::string lower_lip = "printed";
   double fps = 25;
   bool no_wheel_blends = false;
+  std::string send, output;  // Figure 1: what the analysis side sends
 };
 
 bool EndsWithCsv(const std::string& path) {
@@ -67,10 +69,19 @@ void RunRecognize(const RecognizeArgs& args) {
   PrintWarnings(std::cerr, read.warnings);
   const syn::TrackRecognition recognition = syn::RecognizeTrack(read.track, recognizer);
 
+  if (args.send.empty() != args.output.empty()) throw CliError("recognize: --send and -o go together");
+  std::optional<FapTrack> sent;
+  if (!args.send.empty()) {
+    syn::SendOptions send;
+    send.mode = *syn::ParseSendMode(args.send);
+    sent = ValueOrThrow(syn::ComposeSentTrack(read.track, recognition, recognizer, send)).track;
+  }
   if (!args.report.empty()) ThrowIfError(WriteFileAtomic(args.report, RecognitionCsv(read.track, recognition, recognizer)));
-  std::ostream& out = args.report == "-" ? std::cerr : std::cout;
+  if (sent) ThrowIfError(WriteFileAtomic(args.output, WriteFapText(*sent)));
+  std::ostream& out = args.report == "-" || args.output == "-" ? std::cerr : std::cout;
   out << RecognitionSummary(args.input, read.track, recognition, recognizer);
   if (!args.report.empty() && args.report != "-") out << "wrote " << args.report << '\n';
+  if (sent && args.output != "-") out << "wrote " << args.output << " (what Figure 1 sends: " << args.send << ")\n";
 }
 
 }  // namespace
@@ -93,6 +104,11 @@ void AddRecognizeCommand(CLI::App& app) {
   cmd->add_option("--lower-lip", args->lower_lip,
                   "Table 3's raise_b_midlip sign: printed (default) or physical (synthesis/README.md)")
       ->check(CLI::IsMember({"printed", "physical"}));
+  cmd->add_option("--send", args->send,
+                  "also write what Figure 1 sends (-o): auto (the profile where recognised, else the FAPs), "
+                  "profile, estimated")
+      ->check(CLI::IsMember({"auto", "profile", "estimated"}));
+  cmd->add_option("-o,--output", args->output, "with --send: the .fap track to write (- for standard output)");
   cmd->add_flag("--no-wheel-blends", args->no_wheel_blends,
                 "match the profiles only, not the blends of neighbouring archetypes");
   cmd->add_option("--fps", args->fps, "frame rate of a headerless .fap (default 25)")->check(CLI::Range(0.1, 1000.0));

@@ -68,6 +68,22 @@ TEST(CliRecognize, ThresholdProfilesAndAnglesChangeTheResult) {
   EXPECT_EQ(replaced.out.find("majority label: anger"), std::string::npos) << replaced.out;
 }
 
+TEST(CliRecognize, SendWritesWhatFigureOneSends) {
+  TempDir tmp;
+  const std::string fap = tmp.file("mixed.fap"), sent = tmp.file("sent.fap"), same = tmp.file("same.fap");
+  ASSERT_EQ(RunCli("synth --mixed -o '" + fap + "'").exit_code, 0);
+  const auto run = RunCli("recognize '" + fap + "' --send auto -o '" + sent + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("what Figure 1 sends: auto"), std::string::npos) << run.out;
+  const auto info = RunCli("info '" + sent + "'");
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("200 (numbered 0..199)"), std::string::npos) << info.out;
+  // estimated: the input, unchanged.
+  ASSERT_EQ(RunCli("recognize '" + fap + "' --send estimated -o '" + same + "'").exit_code, 0);
+  EXPECT_EQ(Slurp(same), Slurp(fap));
+  EXPECT_EQ(RunCli("recognize '" + fap + "' --send auto").exit_code, 1);  // -o is needed
+}
+
 TEST(CliRecognize, BadInputFailsWithOneLine) {
   TempDir tmp;
   const std::string fap = tmp.file("joy.fap");

@@ -199,6 +199,97 @@ TEST(ProfileFile, ErrorsNameFileAndLineAndLeaveTheSetUnchanged) {
   }
 }
 
+TEST(PublishedProfiles, TheChaptersFirstSurpriseProfileIsTable3sSurprise) {
+  // Karpouzis et al. 2004, Table 4, P_Su^(0), FAP [low, high] as printed. It is Table 3's surprise
+  // mean +- std, so it is the default profile but for three reading differences: the chapter gives
+  // open_jaw [m - s, m + s] where eq. (2) makes the unidirectional jaw [0, m + s]; it writes
+  // F35 = F36 [23, 85] where Table 3's F36 is 55 +- 31; and it prints the lids as the raw feature
+  // f12/f13 (the eye opening) where this project's convention makes each lid -f/2.
+  struct Printed {
+    int fap;
+    double low, high;
+  };
+  const Printed chapter[] = {{5, 340, 746},  {6, -121, -43}, {7, -121, -43},  {31, 121, 327},  {32, 114, 308},
+                             {33, 80, 208},  {34, 80, 204},  {35, 23, 85},    {53, -121, -43}, {54, -121, -43}};
+  const Profile surprise = DefaultProfile(kSurprise);
+  for (const Printed& p : chapter) EXPECT_EQ(RangeOf(surprise, p.fap), (FapRange{p.fap, p.low, p.high})) << p.fap;
+  EXPECT_EQ(RangeOf(surprise, 3), (FapRange{3, 0, 1201}));   // the chapter: [569, 1201]
+  EXPECT_EQ(RangeOf(surprise, 36), (FapRange{36, 24, 86}));  // the chapter: [23, 85]
+  // Lids: the chapter's F19 [170, 337] is f12 = 254 +- 83 (rounded); ours is -f12 / 2.
+  EXPECT_EQ(RangeOf(surprise, 19), (FapRange{19, -127 - 41.5, -127 + 41.5}));
+}
+
+TEST(PublishedProfiles, TheSecondSurpriseProfileIsInEveryProfileSet) {
+  const ProfileSet set;
+  const Profile* open = set.Find("surprise_open");
+  ASSERT_NE(open, nullptr);
+  EXPECT_EQ(open->archetype, kSurprise);
+  EXPECT_DOUBLE_EQ(open->activation, ArchetypeActivation(kSurprise));
+  EXPECT_EQ(open->ranges.size(), 18u);
+  EXPECT_EQ(RangeOf(*open, 3), (FapRange{3, 1150, 1252}));
+  EXPECT_EQ(RangeOf(*open, 5), (FapRange{5, -792, -700}));  // the lower lip drops with the jaw
+  EXPECT_EQ(RangeOf(*open, 11), (FapRange{11, -530, -470}));
+  EXPECT_EQ(RangeOf(*open, 22), (FapRange{22, -346, -320}));
+  EXPECT_EQ(RangeOf(*open, 54), (FapRange{54, -141, -101}));
+  for (int lid : {19, 20, 21, 22}) EXPECT_LT(RangeOf(*open, lid).high, 0);  // opening, as surprise must
+  // It is not the primary: synthesis keeps animating Table 3's surprise.
+  EXPECT_EQ(set.Primary(kSurprise).name, "surprise");
+  EXPECT_EQ(set.OfArchetype(kSurprise).size(), 2u);
+}
+
+TEST(LowerLipReading, PhysicalNegatesOnlyTheLowerLipMidpoint) {
+  for (int a = 1; a <= kNumArchetypes; ++a) {
+    const Profile printed = DefaultProfile(a), physical = DefaultProfile(a, LowerLipReading::kPhysical);
+    ASSERT_EQ(printed.ranges.size(), physical.ranges.size());
+    for (size_t i = 0; i < printed.ranges.size(); ++i) {
+      const FapRange& p = printed.ranges[i];
+      const FapRange& q = physical.ranges[i];
+      if (p.fap == 5) {
+        EXPECT_DOUBLE_EQ(q.low, -p.high);
+        EXPECT_DOUBLE_EQ(q.high, -p.low);
+      } else {
+        EXPECT_EQ(p, q);
+      }
+    }
+  }
+  EXPECT_LT(RangeOf(DefaultProfile(kSurprise, LowerLipReading::kPhysical), 5).high, 0);
+  EXPECT_GT(RangeOf(DefaultProfile(kDisgust, LowerLipReading::kPhysical), 5).low, 0);
+  EXPECT_EQ(ProfileSet(LowerLipReading::kPhysical).Primary(kFear).find(5)->high, -(218 - 135));
+}
+
+TEST(ProfileFile, ReplaceChangesAKnownProfileInPlace) {
+  ProfileSet set;
+  const size_t before = set.all().size();
+  const Status status = set.LoadText(
+      "profile anger anger replace\n  raise_l_i_eyebrow -60 -20\n"
+      "profile surprise_open surprise replace activation=6\n  open_jaw 0 900\n",
+      "change.profiles");
+  ASSERT_TRUE(status.ok()) << status.message();
+  EXPECT_EQ(set.all().size(), before);
+  EXPECT_EQ(set.Primary(kAnger).name, "anger");
+  ASSERT_EQ(set.Primary(kAnger).ranges.size(), 1u);
+  EXPECT_EQ(set.Primary(kAnger).ranges[0], (FapRange{31, -60, -20}));
+  EXPECT_EQ(set.Primary(kAnger).source, "change.profiles:1");
+  EXPECT_DOUBLE_EQ(set.Find("surprise_open")->activation, 6);
+
+  const struct {
+    const char* text;
+    const char* expected;
+  } errors[] = {
+      {"profile nosuch anger replace\n31 1 2\n", "bad:1: expected the name of a known profile after 'replace', found 'nosuch'"},
+      {"profile anger fear replace\n31 1 2\n", "bad:1: profile 'anger' is of archetype anger; a replacement must keep it, found fear"},
+      {"profile surprise_open surprise\n31 1 2\n", "bad:1: profile 'surprise_open' is already defined"},
+      {"profile p anger sometimes\n31 1 2\n", "bad:1: expected activation=A, default or replace, found 'sometimes'"},
+  };
+  for (const auto& e : errors) {
+    ProfileSet fresh;
+    const Status s = fresh.LoadText(e.text, "bad");
+    ASSERT_FALSE(s.ok()) << e.text;
+    EXPECT_EQ(s.message().rfind(e.expected, 0), 0u) << s.message();
+    EXPECT_EQ(fresh.Primary(kAnger).ranges.size(), DefaultProfile(kAnger).ranges.size());
+  }
+}
+
 TEST(ProfileFile, RefusesOversizedInput) {
   ProfileSet set;
   const std::string huge(5u << 20, '#');
