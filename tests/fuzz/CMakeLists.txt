@@ -22,5 +22,6 @@ endfunction()
 
 fba_add_fuzz_target(fap_reader fba_core)
 fba_add_fuzz_target(timeline_reader fba_synthesis)
+fba_add_fuzz_target(profile_reader fba_synthesis)
 fba_add_fuzz_target(stream_decoder fba_codec)
 fba_add_fuzz_target(codec_roundtrip fba_codec)
