@@ -59,7 +59,9 @@ double Summary(const std::string& noise, const std::string& metric) {
   return it == Fresh().end() ? -1 : std::stod(it->second);
 }
 
-TEST(RecognitionBench, NoCommittedAccuracyDroppedAndNoErrorGrew) {
+// One test, so the benchmark runs once per ctest run (each test is its own process).
+TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIssuesFigures) {
+  SCOPED_TRACE("the committed table");
   const auto committed_csv = testing::ParseCsv(Slurp((testing::SourceDir() / "tools/data/recognition_bench.csv").string()));
   ASSERT_TRUE(committed_csv.has_value()) << "tools/data/recognition_bench.csv is missing or malformed; " << kRegenerate;
   const Values committed = ToValues(*committed_csv);
@@ -91,17 +93,15 @@ TEST(RecognitionBench, NoCommittedAccuracyDroppedAndNoErrorGrew) {
   EXPECT_GT(compared, 100u);
   EXPECT_TRUE(worse.str().empty()) << "recognition got worse:\n" << worse.str() << kRegenerate;
   if (!changed.str().empty()) std::cout << "recognition figures changed (none worse):\n" << changed.str() << kRegenerate << "\n";
-}
 
-TEST(RecognitionBench, TheDefaultThresholdIsTheOneTheRulePicks) {
+  SCOPED_TRACE("the threshold rule");
   const auto chosen = Fresh().find({"threshold_choice", "calibration", "1.0", "max J, middle of ties", "chosen"});
   ASSERT_NE(chosen, Fresh().end());
   EXPECT_DOUBLE_EQ(std::stod(chosen->second), synthesis::kDefaultRecognitionThreshold)
       << "the calibration table now picks another threshold: set kDefaultRecognitionThreshold "
          "(synthesis/recognize.h) and the README's table to it";
-}
 
-TEST(RecognitionBench, ClosedLoopMeetsTheIssuesFigures) {
+  SCOPED_TRACE("the issue's closed-loop figures");
   EXPECT_GE(Summary("0.0", "archetype_apex_top1"), 0.98);
   EXPECT_GE(Summary("0.0", "archetype_apex_labelled_right"), 0.98);
   EXPECT_GE(Summary("0.0", "archetype_scaled_apex_top1"), 0.98);
