@@ -4,6 +4,7 @@ add_library(fba_core
   fapu.cpp
   fap_file.cpp
   bap_table.cpp
+  bap_track.cpp
   bap_file.cpp
   text_lines.cpp
   file_io.cpp

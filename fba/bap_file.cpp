@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "fba/fap_table.h"
 #include "fba/file_io.h"
@@ -48,8 +47,6 @@ bool VersionIs(std::string_view version, double value) {
 BapAngleUnit DefaultUnitOfVersion(std::string_view version) {
   return VersionIs(version, 3.2) ? BapAngleUnit::kHalfTurn1e5 : BapAngleUnit::kRadian1e5;
 }
-
-bool IsRotation(int bap) { return Bap(bap).kind == BapKind::kRotation; }
 
 // The value of a comment line "# angle unit: ..." (case-insensitive key), or nullopt.
 std::optional<std::string_view> UnitCommentValue(std::string_view comment) {
@@ -164,6 +161,7 @@ class BapParser {
       result_.angle_unit_source = "version " + layout.version +
                                   (layout.angle_unit == BapAngleUnit::kHalfTurn1e5 ? ", VREng's convention" : "");
     }
+    result_.track.angle_unit = layout.angle_unit;
   }
 
   Status ParseMask(std::string_view line, int64_t number, BapMask& mask) {
@@ -201,7 +199,7 @@ class BapParser {
     return Status::Ok();
   }
 
-  // One BAP value: an integer within int32, rotations converted from the file's unit.
+  // One BAP value: an integer within int32, kept as written.
   Status ParseValue(std::string_view token, int64_t number, int bap, int32_t& out) {
     const auto what = [&] { return "BAP " + std::to_string(bap) + " (" + std::string(Bap(bap).name) + ")"; };
     int64_t value = 0;
@@ -211,15 +209,6 @@ class BapParser {
       const bool is_real = text::ParseDouble(token, real);
       return diagnostics_.Error(number, "expected an integer for " + what() + ", found " + Quote(token) +
                                             (is_real ? " (.bap values are integers)" : ""));
-    }
-    if (result_.layout.angle_unit == BapAngleUnit::kHalfTurn1e5 && IsRotation(bap) && !out_of_range) {
-      const double converted = std::round(static_cast<double>(value) * std::numbers::pi);
-      if (converted < std::numeric_limits<int32_t>::min() || converted > std::numeric_limits<int32_t>::max()) {
-        return diagnostics_.Error(number, "expected " + what() + " within int32 once converted from 100000 = 180 deg "
-                                                                 "to 1e-5 rad, found " + Quote(token));
-      }
-      out = static_cast<int32_t>(converted);
-      return Status::Ok();
     }
     if (out_of_range || value < std::numeric_limits<int32_t>::min() || value > std::numeric_limits<int32_t>::max()) {
       return diagnostics_.Error(number, "expected " + what() + " within int32, found " + Quote(token));
@@ -314,29 +303,7 @@ std::string HeaderName(const std::string& name, size_t max_length) {
   return out;
 }
 
-int32_t FileValue(int bap, int32_t value, BapAngleUnit unit) {
-  if (unit != BapAngleUnit::kHalfTurn1e5 || !IsRotation(bap)) return value;
-  int64_t file = std::llround(static_cast<double>(value) / std::numbers::pi);
-  // Within 1 of int32's edge, the nearest half-turn value would read back beyond int32: take
-  // the one next to it, toward zero.
-  const double back = std::round(static_cast<double>(file) * std::numbers::pi);
-  if (back > std::numeric_limits<int32_t>::max() || back < std::numeric_limits<int32_t>::min()) {
-    file += file > 0 ? -1 : 1;
-  }
-  return static_cast<int32_t>(file);
-}
-
 }  // namespace
-
-std::string_view BapAngleUnitName(BapAngleUnit unit) {
-  return unit == BapAngleUnit::kRadian1e5 ? "1e-5 rad" : "100000 = 180 deg";
-}
-
-std::optional<BapAngleUnit> BapAngleUnitByName(std::string_view name) {
-  if (name == "1e-5 rad" || name == "rad1e5") return BapAngleUnit::kRadian1e5;
-  if (name == "100000 = 180 deg" || name == "halfturn") return BapAngleUnit::kHalfTurn1e5;
-  return std::nullopt;
-}
 
 std::string DescribeBapLayout(const BapLayout& layout) {
   const int n = layout.mask_entries;
@@ -376,10 +343,12 @@ BapLayout LayoutForDialect(BapDialect dialect, const BapTrack& track) {
       bool extension = false;
       for (const BapFrame& f : track.frames)
         for (int bap = kNumStandardBaps + 1; bap <= kNumBaps && !extension; ++bap) extension = f.has(bap);
-      if (!extension) return {"3.1", kVrengMaskEntries, BapAngleUnit::kRadian1e5, false, false};
-      return {"3.2", kFullMaskEntries, BapAngleUnit::kRadian1e5, false, true};
+      if (extension) return {"3.2", kFullMaskEntries, track.angle_unit, false, true};
+      if (track.angle_unit == BapAngleUnit::kHalfTurn1e5)
+        return {"3.2", kVrengMaskEntries, BapAngleUnit::kHalfTurn1e5, false, false};
+      return {"3.1", kVrengMaskEntries, BapAngleUnit::kRadian1e5, false, false};
     }
-    case BapDialect::kVisage: return {"3.2", kFullMaskEntries, BapAngleUnit::kRadian1e5, false, true};
+    case BapDialect::kVisage: return {"3.2", kFullMaskEntries, track.angle_unit, false, true};
     case BapDialect::kVreng: return {"3.2", kVrengMaskEntries, BapAngleUnit::kHalfTurn1e5, false, false};
     case BapDialect::kGreta: return {"2.1", kGretaMaskEntries, BapAngleUnit::kRadian1e5, true, false};
   }
@@ -443,6 +412,27 @@ Result<BapWriteResult> WriteBapText(const BapTrack& track, const BapWriteOptions
     result.warnings.push_back(std::to_string(dropped) + " values of BAPs above " +
                               std::to_string(layout.mask_entries) + " left out: " + what + " cannot hold them");
   }
+  // The values in the layout's unit, all converted before anything is written.
+  std::vector<BapFrame> converted;
+  const std::vector<BapFrame>* frames = &track.frames;
+  if (layout.angle_unit != track.angle_unit) {
+    converted = track.frames;
+    for (size_t i = 0; i < converted.size(); ++i) {
+      BapFrame& frame = converted[i];
+      for (int bap = 1; bap <= layout.mask_entries; ++bap) {
+        if (!frame.has(bap)) continue;
+        const std::optional<int32_t> v = ConvertBapValue(bap, frame.value(bap), track.angle_unit, layout.angle_unit);
+        if (!v) {
+          return OutOfRange("frame " + std::to_string(i) + " (number " + std::to_string(frame.frame_number) +
+                            "): BAP " + std::to_string(bap) + " (" + std::string(Bap(bap).name) + ") = " +
+                            std::to_string(frame.value(bap)) + " in " + std::string(BapAngleUnitName(track.angle_unit)) +
+                            " leaves int32 in " + std::string(BapAngleUnitName(layout.angle_unit)));
+        }
+        frame.values[static_cast<size_t>(bap - 1)] = *v;
+      }
+    }
+    frames = &converted;
+  }
 
   // A unit the version does not imply must be stated, or the file would read back wrong.
   if (layout.unit_comment || layout.angle_unit != DefaultUnitOfVersion(layout.version)) {
@@ -478,7 +468,7 @@ Result<BapWriteResult> WriteBapText(const BapTrack& track, const BapWriteOptions
 
   const char* const separator = " ";
   out.reserve(out.size() + track.frames.size() * static_cast<size_t>(2 * layout.mask_entries + 64));
-  for (const BapFrame& frame : track.frames) {
+  for (const BapFrame& frame : *frames) {
     for (int bap = 1; bap <= layout.mask_entries; ++bap) {
       if (bap > 1 && !layout.trailing_blank) out += separator;
       out += frame.has(bap) ? '1' : '0';
@@ -490,7 +480,7 @@ Result<BapWriteResult> WriteBapText(const BapTrack& track, const BapWriteOptions
     for (int bap = 1; bap <= layout.mask_entries; ++bap) {
       if (!frame.has(bap)) continue;
       if (!layout.trailing_blank) out += separator;
-      text::AppendInt(out, FileValue(bap, frame.value(bap), layout.angle_unit));
+      text::AppendInt(out, frame.value(bap));
       if (layout.trailing_blank) out += separator;
     }
     out += '\n';

@@ -2,11 +2,13 @@
 // (Visage/reference encoder 3.1 and 3.2, VREng 3.1/3.2, Greta 2.1, the EPFL 1999 file) and a
 // writer of a canonical dialect or, on request, of the dialect a given player reads.
 //
-// Units. A BapTrack holds rotations in 1e-5 rad whatever the file said. Files of version 3.2
-// (VREng's and the EPFL 1999 file, every 3.2 file seen) use 100000 = 180 degrees, VREng's own
-// convention; the reader converts them (x pi, rounded) unless a "# angle unit:" comment before
-// the header or the caller says otherwise. Translations (181-183) and extension BAPs are never
-// converted: no source states their unit.
+// Units. The reader keeps every value exactly as written and records the unit of the rotations
+// in BapTrack::angle_unit: a "# angle unit:" comment before the header, else the caller's
+// option, else VREng's convention (version 3.2: 100000 = 180 degrees; every other version:
+// 1e-5 rad). The version itself selects nothing else (§7.6 rule 7). The writer converts
+// rotations only when the dialect asked for fixes a unit other than the track's (vreng: half
+// turns; greta: 1e-5 rad). Translations (181-183) and extension BAPs are never converted: no
+// source states their unit.
 #pragma once
 
 #include <optional>
@@ -18,14 +20,6 @@
 #include "fba/status.h"
 
 namespace fba {
-
-// The unit of rotation values in a file.
-enum class BapAngleUnit : uint8_t {
-  kRadian1e5,    // 1e-5 rad: 314159 = 180 degrees (3.1 and 2.1 files, the bitstream)
-  kHalfTurn1e5,  // 100000 = 180 degrees, i.e. pi * 1e-5 rad (VREng's 3.2 files, the EPFL 1999 file)
-};
-std::string_view BapAngleUnitName(BapAngleUnit unit);  // "1e-5 rad", "100000 = 180 deg"
-std::optional<BapAngleUnit> BapAngleUnitByName(std::string_view name);  // also "rad1e5", "halfturn"
 
 // How a .bap file is spelled. The reader reports the layout it found; the writer takes one, so
 // a file read and written with its own layout comes back in its own dialect.
@@ -43,18 +37,23 @@ std::string DescribeBapLayout(const BapLayout& layout);
 
 // The dialects the writer offers (the CLI's --bap-dialect).
 enum class BapDialect : uint8_t {
-  // 3.1 with 186 entries in 1e-5 rad, which the reference encoder, VREng and Greta all read; or,
-  // when an extension BAP is masked, 3.2 with 296 entries (the reference encoder's layout) and a
-  // "# angle unit: 1e-5 rad" comment so that 3.2's other convention does not apply. Read -> write
-  // -> read is the identity.
+  // The values as they are, in a version that implies the track's unit. A track in 1e-5 rad:
+  // 3.1 with 186 entries, which the reference encoder, VREng and Greta all read; or, when an
+  // extension BAP is masked, 3.2 with 296 entries (the reference encoder's layout) and a
+  // "# angle unit: 1e-5 rad" comment so that 3.2's other convention does not apply. A track in
+  // half turns: 3.2 with 186 entries (VREng's own files), or 296 with the unit comment. Never
+  // converts; read -> write -> read is the identity.
   kCanonical,
-  // Always 3.2 with 296 entries and the unit comment: the full layout of the reference encoder.
+  // Always 3.2 with 296 entries and the unit comment (the track's unit, unconverted): the full
+  // layout of the reference encoder, which attaches no unit to the numbers.
   kVisage,
-  // VREng's current files: 3.2 with 186 entries, angles in 100000 = 180 deg (rounded, so about
-  // 1.6e-5 rad of precision is lost). Extension BAPs cannot be written.
+  // VREng's current files: 3.2 with 186 entries, angles in 100000 = 180 deg (a track in 1e-5 rad
+  // is converted, rounded: about 1.6e-5 rad of precision is lost). Extension BAPs cannot be
+  // written.
   kVreng,
-  // Greta's BAPFileWriter: 2.1 with 295 entries, a space after every entry and value. BAP 296
-  // cannot be written; Greta plays every file at 25 fps.
+  // Greta's BAPFileWriter: 2.1 with 295 entries, a space after every entry and value, angles in
+  // 1e-5 rad (a track in half turns is converted). BAP 296 cannot be written; Greta plays every
+  // file at 25 fps.
   kGreta,
 };
 std::string_view BapDialectName(BapDialect dialect);  // "canonical", "visage", "vreng", "greta"
@@ -66,8 +65,9 @@ BapLayout LayoutForDialect(BapDialect dialect, const BapTrack& track);
 struct BapReadOptions {
   // Name used in error messages ("file:line: ...").
   std::string source_name = "<input>";
-  // The unit of the file's rotations; unset: a "# angle unit:" comment before the header, else
-  // 100000 = 180 deg for version 3.2 and 1e-5 rad for every other version.
+  // The unit of the file's rotations (recorded in the track, values are not converted); unset: a
+  // "# angle unit:" comment before the header, else 100000 = 180 deg for version 3.2 and 1e-5
+  // rad for every other version.
   std::optional<BapAngleUnit> angle_unit;
 };
 
@@ -75,7 +75,7 @@ struct BapReadResult {
   BapTrack track;
   std::vector<std::string> warnings;  // each a one-line message naming file:line
   int64_t declared_frames = 0;        // nframes of the header (a hint: Greta's is the first batch only)
-  BapLayout layout;                   // as found: version, largest mask length, unit, trailing blanks
+  BapLayout layout;                   // as found: version, largest mask length, unit (= track.angle_unit), trailing blanks
   std::string angle_unit_source;      // why that unit: "version 3.2, VREng's convention", "comment on line 1", "option"
 };
 
@@ -88,7 +88,9 @@ Result<BapReadResult> ReadBapFile(const std::string& path, BapReadOptions option
 
 struct BapWriteOptions {
   BapDialect dialect = BapDialect::kCanonical;
-  std::optional<BapLayout> layout;  // overrides the dialect (e.g. a read file's own layout)
+  // Overrides the dialect (e.g. a read file's own layout). Rotations are converted from the
+  // track's unit to layout->angle_unit when they differ.
+  std::optional<BapLayout> layout;
   // BAPs the layout cannot hold (above its mask length) are an error, or with this set, left out
   // with one warning.
   bool drop_unwritable = false;
@@ -99,6 +101,8 @@ struct BapWriteResult {
   std::vector<std::string> warnings;  // what a player of the dialect will do differently
 };
 
+// Fails (kOutOfRange) for a BAP the layout cannot hold (unless drop_unwritable) and for a
+// rotation that leaves int32 once converted to the layout's unit.
 Result<BapWriteResult> WriteBapText(const BapTrack& track, const BapWriteOptions& options = {});
 
 }  // namespace fba

@@ -275,7 +275,7 @@ constexpr auto kExtensionNames = MakeExtensionNames();
 
 constexpr BapUnit UnitOf(BapKind kind) {
   switch (kind) {
-    case BapKind::kRotation: return BapUnit::kRadian1e5;
+    case BapKind::kRotation: return BapUnit::kAngle;
     case BapKind::kTranslation: return BapUnit::kLength;
     case BapKind::kExtension: return BapUnit::kNone;
   }
@@ -389,7 +389,7 @@ std::string_view BapKindName(BapKind kind) {
 
 std::string_view BapUnitName(BapUnit unit) {
   switch (unit) {
-    case BapUnit::kRadian1e5: return "1e-5 rad";
+    case BapUnit::kAngle: return "angle";
     case BapUnit::kLength: return "length";
     case BapUnit::kNone: return "app";
   }

@@ -23,15 +23,15 @@ enum class BapKind : uint8_t {
 };
 std::string_view BapKindName(BapKind kind);  // "rotation", "translation", "extension"
 
-// What one unit of a BAP value is in a BapTrack (and in the bitstream, which is unit-free: units
-// matter only through the step sizes, fba-bap.md §4).
+// What kind of quantity a BAP value is. The bitstream is unit-free (units matter only through the
+// step sizes, fba-bap.md §4) and a BapTrack keeps values exactly as its source wrote them, so the
+// unit of an angle is the track's (BapTrack::angle_unit, fba/bap_track.h), not the table's.
 enum class BapUnit : uint8_t {
-  kRadian1e5,  // rotations: 1e-5 rad (Greta, VREng 3.1 files; [memory] ISO). 314159 = 180 degrees
-  kLength,     // translations: no source states the unit [uncertain]; values are kept as written
-  kNone,       // extension BAPs: application-defined
+  kAngle,   // rotations: in the track's angle unit (1e-5 rad in Greta, VREng 3.1 files and [memory] ISO)
+  kLength,  // translations: no source states the unit [uncertain]; values are kept as written
+  kNone,    // extension BAPs: application-defined
 };
-std::string_view BapUnitName(BapUnit unit);  // "1e-5 rad", "length", "app"
-inline constexpr double kBapUnitsPerDegree = 3141.592653589793 / 1.8;  // 1e-5 rad per degree
+std::string_view BapUnitName(BapUnit unit);  // "angle", "length", "app"
 
 // The two 296-entry step tables of the reference sources (fba-bap.md §6). Nothing in a stream
 // says which one was used, so a stream is only decodable as intended with the encoder's table.

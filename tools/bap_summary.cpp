@@ -11,9 +11,9 @@
 namespace fba::cli {
 namespace {
 
-std::string Degrees(int32_t value) {
+std::string Degrees(int bap, int32_t value, BapAngleUnit unit) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f", static_cast<double>(value) / kBapUnitsPerDegree);
+  std::snprintf(text, sizeof text, "%.2f", BapDegrees(bap, value, unit));
   return text;
 }
 
@@ -115,7 +115,9 @@ void PrintBapTrackSummary(std::ostream& out, const BapTrack& track, const BapTra
     line << std::right << std::setw(7) << st.bap << "  " << std::left << std::setw(29) << info.name << ' '
          << std::setw(5) << ShortKind(info.kind) << std::right << std::setw(7) << st.frames << std::setw(11) << st.min
          << std::setw(11) << st.max;
-    if (rotation) line << std::setw(11) << Degrees(st.min) << std::setw(11) << Degrees(st.max);
+    if (rotation)
+      line << std::setw(11) << Degrees(st.bap, st.min, track.angle_unit) << std::setw(11)
+           << Degrees(st.bap, st.max, track.angle_unit);
     out << line.str() << '\n';
   }
 }

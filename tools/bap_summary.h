@@ -15,7 +15,7 @@ namespace fba::cli {
 struct BapStats {
   int bap = 0;          // 1..296
   int64_t frames = 0;   // frames whose mask carries it
-  int32_t min = 0;      // in the track's units (rotations 1e-5 rad)
+  int32_t min = 0;      // as written (rotations in the track's angle unit)
   int32_t max = 0;
 };
 

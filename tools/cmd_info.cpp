@@ -53,9 +53,9 @@ void RunBapInfo(const InfoArgs& args, std::string_view text) {
   origin.source = args.path;
   origin.format = "BAP text: " + DescribeBapLayout(read.layout);
   origin.declared_frames = read.declared_frames;
-  std::string units = "rotations in 1e-5 rad";
-  if (read.layout.angle_unit != BapAngleUnit::kRadian1e5) units += ", converted from 100000 = 180 deg";
-  units += " (" + read.angle_unit_source + "); translations and extensions as written";
+  // Values are shown as written; only the degrees depend on the unit.
+  const std::string units = "rotations in " + std::string(BapAngleUnitName(read.track.angle_unit)) + " (" +
+                            read.angle_unit_source + "), values as written; translations and extensions as written";
   PrintBapTrackSummary(std::cout, read.track, SummarizeBapTrack(read.track), origin, units);
   PrintWarningsRow(warnings);
 }

@@ -45,7 +45,8 @@ TEST(CliBapInfo, SyntheticFileShowsGroupsRangesAndDegrees) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   ExpectLines(r.out, {"format      BAP text: Visage/VREng 3.1, 186 mask entries, angles in 1e-5 rad\n",
-                      "units       rotations in 1e-5 rad (version 3.1); translations and extensions as written\n",
+                      "units       rotations in 1e-5 rad (version 3.1), values as written; translations and extensions as "
+                      "written\n",
                       "name        wave\n", "fps         10\n", "frames      2 (numbered 0..1)\n",
                       "duration    0.200 s\n", "masks       2 distinct, 1 change\n", "active BAPs 3 in 2 groups\n",
                       "  group 6: left arm 1 (2 of 5)\n",
@@ -65,9 +66,9 @@ TEST(CliBapInfo, BapTextIsRecognisedWithoutItsExtension) {
     const auto r = RunCli(args, args == "info -" ? path : "");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     ExpectLines(r.out, {"format      BAP text: VREng 3.2, 186 mask entries, angles in 100000 = 180 deg\n",
-                        "units       rotations in 1e-5 rad, converted from 100000 = 180 deg (version 3.2, VREng's "
-                        "convention)",
-                        "     10  l_knee_flexion                rot        1     157080     157080      90.00      90.00\n"});
+                        "units       rotations in 100000 = 180 deg (version 3.2, VREng's convention), values as "
+                        "written",
+                        "     10  l_knee_flexion                rot        1      50000      50000      90.00      90.00\n"});
   }
   // The unit can be forced.
   const auto raw = RunCli("info --bap-angle-unit rad1e5 " + Quoted(path));
@@ -141,13 +142,15 @@ TEST(CliBapInfo, VrengHiShowsItsArmsInDegrees) {
   const auto r = RunCli("info " + Quoted(Corpus("vreng/hi.bap")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  // hi.bap's first value line starts "0 4167 -298": BAP 32 at 4167 half turns = 7.50 degrees.
+  // hi.bap's first value line starts "0 4167 -298": BAP 32 at 4167 half turns = 7.50 degrees,
+  // kept as written.
   ExpectLines(r.out, {"name        hello.bap\n", "fps         15\n", "frames      49 (numbered 0..48)\n",
                       "active BAPs 20 in 6 groups\n", "  group 13: spine 4 (3 of 18)\n",
                       "    184  HumanoidRoot_rt_body_turn     rot       49"});
   auto read = ReadBapFile(Corpus("vreng/hi.bap"));
   ASSERT_TRUE(read.ok());
-  EXPECT_EQ(read->track.frames[0].value(32), 13091);  // round(4167 * pi)
+  EXPECT_EQ(read->track.frames[0].value(32), 4167);
+  EXPECT_EQ(read->track.angle_unit, BapAngleUnit::kHalfTurn1e5);
 }
 
 }  // namespace

@@ -101,8 +101,7 @@ TEST(BapCorpus, EveryFileHasTheDocumentedShape) {
   FBA_REQUIRE_SHARED();
   for (const CorpusFile& c : Files()) {
     SCOPED_TRACE(c.path);
-    // As written: no unit conversion, so the numbers are the file's own.
-    const BapReadResult r = Read(c.path, BapAngleUnit::kRadian1e5);
+    const BapReadResult r = Read(c.path);  // values as written
     ASSERT_EQ(r.track.frames.size(), c.frames);
     EXPECT_EQ(r.track.frames.front().frame_number, c.first_frame_number);
     EXPECT_EQ(r.track.frames.back().frame_number, c.last_frame_number);
@@ -146,20 +145,27 @@ TEST(BapCorpus, EveryFileHasTheDocumentedShape) {
 
 TEST(BapCorpus, UnitsFollowTheVersion) {
   FBA_REQUIRE_SHARED();
-  // VREng's 3.2 files are in 100000 = 180 deg: sit.bap's knees at 50000 are 90 degrees.
+  // VREng's 3.2 files are in 100000 = 180 deg: sit.bap's knees at 50000 are 90 degrees. The
+  // numbers stay as written; the unit is the track's.
   const BapReadResult sit = Read("vreng/sit.bap");
-  EXPECT_EQ(sit.layout.angle_unit, BapAngleUnit::kHalfTurn1e5);
-  EXPECT_EQ(sit.track.frames[18].value(10), 157080);
-  EXPECT_EQ(sit.track.frames[18].value(181), -90);  // translation: as written
-  // The 1999 file's opening pose equals VREng 3.1 clap.bap's once converted: 2777 half turns
-  // is 8724 in 1e-5 rad, clap.bap has 8726 (5 degrees), fba-bap.md §7.3.
+  EXPECT_EQ(sit.track.angle_unit, BapAngleUnit::kHalfTurn1e5);
+  EXPECT_EQ(sit.track.frames[18].value(10), 50000);
+  EXPECT_NEAR(BapDegrees(10, sit.track.frames[18].value(10), sit.track.angle_unit), 90.0, 1e-9);
+  EXPECT_EQ(sit.track.frames[18].value(181), -90);
+  // The 1999 file's opening pose is VREng 3.1 clap.bap's: 2777 half turns is 8724 in 1e-5 rad,
+  // clap.bap has 8726 (5 degrees), fba-bap.md §7.3.
   const BapReadResult applause = Read("vreng/u_applause_1999_v32_296.bap");
   const BapReadResult clap = Read("vreng/clap.bap");
-  EXPECT_EQ(clap.layout.angle_unit, BapAngleUnit::kRadian1e5);
-  EXPECT_NEAR(applause.track.frames[0].value(39), clap.track.frames[0].value(39), 3);
-  EXPECT_NEAR(applause.track.frames[0].value(32), clap.track.frames[0].value(32), 3);
+  EXPECT_EQ(clap.track.angle_unit, BapAngleUnit::kRadian1e5);
+  EXPECT_EQ(applause.track.angle_unit, BapAngleUnit::kHalfTurn1e5);
+  for (int bap : {32, 39}) {
+    EXPECT_NEAR(BapRadians(applause.track, applause.track.frames[0], bap), BapRadians(clap.track, clap.track.frames[0], bap),
+                3e-5);
+  }
   // Greta writes rad * 100000 under version 2.1.
-  EXPECT_EQ(Read("greta/Salutation_1.bap").track.frames[1].value(32), -18136);
+  const BapReadResult greta = Read("greta/Salutation_1.bap");
+  EXPECT_EQ(greta.track.angle_unit, BapAngleUnit::kRadian1e5);
+  EXPECT_EQ(greta.track.frames[1].value(32), -18136);
 }
 
 TEST(BapCorpus, HiAndBonjourGiveIdenticalFrames) {
@@ -207,7 +213,7 @@ TEST(BapCorpus, EachFileIsReproducedInItsOwnDialect) {
     auto written = WriteBapText(r.track, own);
     ASSERT_TRUE(written.ok()) << written.status().message();
     EXPECT_TRUE(written->warnings.empty()) << written->warnings.front();
-    // Byte for byte, rotations of the 3.2 files included (converted to 1e-5 rad and back).
+    // Byte for byte, rotations of the 3.2 files included.
     EXPECT_EQ(written->text, AsRewritten(Slurp(CorpusPath(c.path)), c.frames));
   }
 }
@@ -228,22 +234,28 @@ TEST(BapCorpus, EveryDialectRoundTripsEveryFile) {
       EXPECT_EQ(back->track.fps, r.track.fps);
       EXPECT_EQ(back->track.name, r.track.name);
       ASSERT_EQ(back->track.frames.size(), r.track.frames.size());
-      if (d != BapDialect::kVreng) {
+      if (back->track.angle_unit == r.track.angle_unit) {
         EXPECT_EQ(back->track.frames, r.track.frames);  // lossless
         continue;
       }
-      int worst = 0;  // VREng's unit: rotations within 2 units of 1e-5 rad, the rest exact
+      // Converted: 1e-5 rad -> half turns (vreng) within 2 units of 1e-5 rad once converted
+      // back; half turns -> 1e-5 rad (greta) exactly.
+      const int tolerance = r.track.angle_unit == BapAngleUnit::kRadian1e5 ? 2 : 0;
+      int worst = 0;
       for (size_t i = 0; i < r.track.frames.size(); ++i) {
         EXPECT_EQ(back->track.frames[i].mask, r.track.frames[i].mask);
         for (int bap = 1; bap <= kNumBaps; ++bap) {
-          const int error = std::abs(back->track.frames[i].value(bap) - r.track.frames[i].value(bap));
+          const auto again =
+              ConvertBapValue(bap, back->track.frames[i].value(bap), back->track.angle_unit, r.track.angle_unit);
+          ASSERT_TRUE(again.has_value());
+          const int error = std::abs(*again - r.track.frames[i].value(bap));
           if (Bap(bap).kind != BapKind::kRotation) {
             EXPECT_EQ(error, 0) << bap;
           }
           worst = std::max(worst, error);
         }
       }
-      EXPECT_LE(worst, 2);
+      EXPECT_LE(worst, tolerance);
     }
   }
 }

@@ -1,5 +1,6 @@
-// The .bap reader and writer on small synthetic files: every dialect of fba-bap.md §7, the unit
-// conversions, the tolerated quirks with their warnings, and the round trips of each dialect.
+// The .bap reader and writer on small synthetic files: every dialect of fba-bap.md §7, values kept
+// as written with their unit recorded, the writer's unit conversions, the tolerated quirks with
+// their warnings, and the round trips of each dialect.
 #include "fba/bap_file.h"
 
 #include <gtest/gtest.h>
@@ -74,34 +75,61 @@ TEST(BapRead, Vreng31FileIsReadAsWritten) {
   EXPECT_EQ(r.angle_unit_source, "version 3.1");
 }
 
-TEST(BapRead, Version32RotationsAreConvertedFromHalfTurns) {
+TEST(BapRead, Version32RotationsAreKeptAsWrittenInHalfTurns) {
   // sit.bap's last frame: knees at 50000 (90 degrees in VREng's 3.2 unit), root at -90/90.
   const std::string body = Mask({4, 10, 181, 182}) + "\n18 -50000 50000 -90 90\n";
   const BapReadResult r = ReadOk("3.2 sit.bap 10 1\n" + body);
   const BapFrame& f = r.track.frames.at(0);
-  EXPECT_EQ(f.value(4), -157080);  // round(50000 * pi): 90 degrees in 1e-5 rad
-  EXPECT_EQ(f.value(10), 157080);
-  EXPECT_EQ(f.value(181), -90);  // translations are never converted
+  EXPECT_EQ(f.value(4), -50000);  // as written: the unit is metadata
+  EXPECT_EQ(f.value(10), 50000);
+  EXPECT_EQ(f.value(181), -90);
   EXPECT_EQ(f.value(182), 90);
+  EXPECT_EQ(r.track.angle_unit, BapAngleUnit::kHalfTurn1e5);
   EXPECT_EQ(r.layout.angle_unit, BapAngleUnit::kHalfTurn1e5);
+  EXPECT_NEAR(BapRadians(r.track, f, 10), std::numbers::pi / 2, 1e-12);  // 90 degrees
+  EXPECT_NEAR(BapDegrees(4, f.value(4), r.track.angle_unit), -90.0, 1e-9);
+  EXPECT_TRUE(std::isnan(BapRadians(r.track, f, 181)));  // a translation is no angle
   EXPECT_EQ(r.angle_unit_source, "version 3.2, VREng's convention");
   EXPECT_EQ(DescribeBapLayout(r.layout), "VREng 3.2, 186 mask entries, angles in 100000 = 180 deg");
 
   BapReadOptions raw = Named("t.bap");
   raw.angle_unit = BapAngleUnit::kRadian1e5;
   const BapReadResult as_is = ReadOk("3.2 sit.bap 10 1\n" + body, raw);
-  EXPECT_EQ(as_is.track.frames.at(0).value(4), -50000);
+  EXPECT_EQ(as_is.track.frames.at(0), f);  // the same numbers, another unit
+  EXPECT_EQ(as_is.track.angle_unit, BapAngleUnit::kRadian1e5);
   EXPECT_EQ(as_is.angle_unit_source, "option");
 
   const BapReadResult commented = ReadOk("# Angle unit: 1e-5 rad\n3.2 sit.bap 10 1\n" + body);
   EXPECT_EQ(commented.track.frames.at(0).value(10), 50000);
+  EXPECT_EQ(commented.track.angle_unit, BapAngleUnit::kRadian1e5);
   EXPECT_EQ(commented.angle_unit_source, "comment on line 1");
   EXPECT_TRUE(commented.layout.unit_comment);
   EXPECT_TRUE(commented.warnings.empty());
 
   // A 3.1 file can say that it is in half turns too.
   const BapReadResult half = ReadOk("# angle unit: 100000 = 180 deg\n3.1 x 10 1\n" + body);
-  EXPECT_EQ(half.track.frames.at(0).value(10), 157080);
+  EXPECT_EQ(half.track.frames.at(0).value(10), 50000);
+  EXPECT_EQ(half.track.angle_unit, BapAngleUnit::kHalfTurn1e5);
+}
+
+TEST(BapUnits, RadiansAndConversions) {
+  EXPECT_NEAR(BapRadians(32, 314159, BapAngleUnit::kRadian1e5), 3.14159, 1e-12);
+  EXPECT_NEAR(BapRadians(32, 100000, BapAngleUnit::kHalfTurn1e5), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(BapDegrees(184, -50000, BapAngleUnit::kHalfTurn1e5), -90.0, 1e-9);
+  EXPECT_TRUE(std::isnan(BapRadians(250, 5, BapAngleUnit::kRadian1e5)));  // extension BAP
+  EXPECT_EQ(ConvertBapValue(10, 50000, BapAngleUnit::kHalfTurn1e5, BapAngleUnit::kRadian1e5), 157080);
+  EXPECT_EQ(ConvertBapValue(10, 157080, BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5), 50000);
+  EXPECT_EQ(ConvertBapValue(181, -90, BapAngleUnit::kHalfTurn1e5, BapAngleUnit::kRadian1e5), -90);  // translation
+  EXPECT_EQ(ConvertBapValue(250, 7, BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5), 7);
+  EXPECT_EQ(ConvertBapValue(32, 700000000, BapAngleUnit::kHalfTurn1e5, BapAngleUnit::kRadian1e5), std::nullopt);
+  EXPECT_EQ(ConvertBapValue(32, std::numeric_limits<int32_t>::min(), BapAngleUnit::kRadian1e5,
+                            BapAngleUnit::kHalfTurn1e5),
+            -683565276);
+  for (BapAngleUnit u : {BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5}) {
+    EXPECT_EQ(BapAngleUnitByName(BapAngleUnitName(u)), u);
+    EXPECT_EQ(BapAngleUnitByName(BapAngleUnitOption(u)), u);
+  }
+  EXPECT_FALSE(BapAngleUnitByName("deg").has_value());
 }
 
 TEST(BapRead, GretaFileWithAStaleHeaderAndShiftedFrameNumbers) {
@@ -123,7 +151,8 @@ TEST(BapRead, FullMasksCarryExtensionBapsUnconverted) {
   const std::string text = "3.2 bonjour.bap 15 1\n" + Mask({32, 187, 296}, 296) + "\n0 100000 -5 1860\n";
   const BapReadResult r = ReadOk(text);
   const BapFrame& f = r.track.frames.at(0);
-  EXPECT_EQ(f.value(32), 314159);  // 180 degrees
+  EXPECT_EQ(f.value(32), 100000);  // 180 degrees in the file's half turns
+  EXPECT_EQ(r.track.angle_unit, BapAngleUnit::kHalfTurn1e5);
   EXPECT_EQ(f.value(187), -5);
   EXPECT_EQ(f.value(296), 1860);
   EXPECT_EQ(r.layout.mask_entries, 296);
@@ -202,34 +231,56 @@ TEST(BapWrite, CanonicalWithExtensionBapsIsVersion32WithAUnitComment) {
   EXPECT_EQ(back.angle_unit_source, "comment on line 1");
 }
 
+TEST(BapWrite, CanonicalKeepsAHalfTurnTrackInVersion32) {
+  BapTrack t = SampleTrack(false);
+  t.angle_unit = BapAngleUnit::kHalfTurn1e5;
+  const std::string text = WriteOk(t);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "3.2 sample 15 8");  // VREng's own layout, values as they are
+  EXPECT_NE(text.find("\n0 0 -314159 7 90 1\n"), std::string::npos) << text.substr(0, 500);
+  EXPECT_EQ(ReadOk(text).track, t);
+  t = SampleTrack(true);
+  t.angle_unit = BapAngleUnit::kHalfTurn1e5;
+  const std::string full = WriteOk(t);
+  EXPECT_EQ(full.substr(0, full.find("\n3.2 sample 15 8\n")), "# angle unit: 100000 = 180 deg");
+  EXPECT_EQ(ReadOk(full).track, t);
+}
+
 TEST(BapWrite, EveryDialectRoundTripsATrack) {
-  for (bool extension : {false, true}) {
-    const BapTrack t = SampleTrack(extension);
-    for (BapDialect d : {BapDialect::kCanonical, BapDialect::kVisage, BapDialect::kGreta, BapDialect::kVreng}) {
-      SCOPED_TRACE(std::string(BapDialectName(d)) + (extension ? " with extension" : ""));
-      BapWriteOptions o = Dialect(d);
-      o.drop_unwritable = true;  // vreng cannot hold BAP 250
-      auto written = WriteBapText(t, o);
-      ASSERT_TRUE(written.ok()) << written.status().message();
-      const BapReadResult back = ReadOk(written->text);
-      EXPECT_EQ(back.layout, LayoutForDialect(d, t));
-      EXPECT_EQ(back.track.name, t.name);
-      EXPECT_EQ(back.track.fps, t.fps);
-      ASSERT_EQ(back.track.frames.size(), t.frames.size());
-      if (d != BapDialect::kVreng) {
-        EXPECT_EQ(back.track, t);
-        EXPECT_TRUE(back.warnings.empty()) << back.warnings[0];
-        continue;
-      }
-      // VREng's unit is pi * 1e-5 rad: rotations come back within 2 units, the rest exactly.
-      for (size_t i = 0; i < t.frames.size(); ++i) {
-        BapMask expected_mask = t.frames[i].mask;
-        expected_mask.reset(249);
-        EXPECT_EQ(back.track.frames[i].mask, expected_mask);
-        EXPECT_EQ(back.track.frames[i].frame_number, t.frames[i].frame_number);
-        for (int bap = 1; bap <= kNumStandardBaps; ++bap) {
-          const int tolerance = Bap(bap).kind == BapKind::kRotation ? 2 : 0;
-          EXPECT_LE(std::abs(back.track.frames[i].value(bap) - t.frames[i].value(bap)), tolerance) << bap;
+  for (BapAngleUnit unit : {BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5}) {
+    for (bool extension : {false, true}) {
+      BapTrack t = SampleTrack(extension);
+      t.angle_unit = unit;
+      for (BapDialect d : {BapDialect::kCanonical, BapDialect::kVisage, BapDialect::kGreta, BapDialect::kVreng}) {
+        SCOPED_TRACE(std::string(BapDialectName(d)) + (extension ? " with extension" : "") + " from " +
+                     std::string(BapAngleUnitName(unit)));
+        BapWriteOptions o = Dialect(d);
+        o.drop_unwritable = true;  // vreng cannot hold BAP 250
+        auto written = WriteBapText(t, o);
+        ASSERT_TRUE(written.ok()) << written.status().message();
+        const BapReadResult back = ReadOk(written->text);
+        EXPECT_EQ(back.layout, LayoutForDialect(d, t));
+        EXPECT_EQ(back.track.name, t.name);
+        EXPECT_EQ(back.track.fps, t.fps);
+        ASSERT_EQ(back.track.frames.size(), t.frames.size());
+        BapTrack expected = t;
+        if (d == BapDialect::kVreng)
+          for (BapFrame& f : expected.frames) f.clear(250);
+        if (back.track.angle_unit == unit) {
+          EXPECT_EQ(back.track, expected);
+          EXPECT_TRUE(back.warnings.empty()) << back.warnings[0];
+          continue;
+        }
+        // Converted (vreng from 1e-5 rad, greta from half turns): the same angles, within 2
+        // units of 1e-5 rad; half turns -> 1e-5 rad -> half turns is exact.
+        for (size_t i = 0; i < t.frames.size(); ++i) {
+          EXPECT_EQ(back.track.frames[i].mask, expected.frames[i].mask);
+          EXPECT_EQ(back.track.frames[i].frame_number, t.frames[i].frame_number);
+          for (int bap = 1; bap <= kNumStandardBaps; ++bap) {
+            const auto again = ConvertBapValue(bap, back.track.frames[i].value(bap), back.track.angle_unit, unit);
+            ASSERT_TRUE(again.has_value());
+            const int tolerance = Bap(bap).kind == BapKind::kRotation && unit == BapAngleUnit::kRadian1e5 ? 2 : 0;
+            EXPECT_LE(std::abs(*again - t.frames[i].value(bap)), tolerance) << bap;
+          }
         }
       }
     }
@@ -322,14 +373,24 @@ TEST(BapWrite, FrameRateAndLengthWarnings) {
   EXPECT_TRUE(WriteBapText(t, Dialect(BapDialect::kVisage))->warnings.empty());  // VREng cannot read 296 anyway
 }
 
-TEST(BapWrite, HalfTurnsAtTheInt32EdgeStillReadBack) {
+TEST(BapWrite, ConversionsAtTheInt32Edge) {
   BapTrack t;
   t.frames.resize(1);
   t.frames[0].set(32, std::numeric_limits<int32_t>::min());
   t.frames[0].set(33, std::numeric_limits<int32_t>::max());
+  // 1e-5 rad -> half turns divides by pi: always fits.
   const BapReadResult back = ReadOk(WriteOk(t, Dialect(BapDialect::kVreng)));
-  EXPECT_LE(std::abs(int64_t{back.track.frames[0].value(32)} - std::numeric_limits<int32_t>::min()), 3);
-  EXPECT_LE(std::abs(int64_t{back.track.frames[0].value(33)} - std::numeric_limits<int32_t>::max()), 3);
+  EXPECT_EQ(back.track.frames[0].value(32), -683565276);
+  EXPECT_EQ(back.track.frames[0].value(33), 683565275);
+  // Half turns -> 1e-5 rad multiplies: a value beyond int32 / pi is refused, naming it.
+  t.angle_unit = BapAngleUnit::kHalfTurn1e5;
+  auto greta = WriteBapText(t, Dialect(BapDialect::kGreta));
+  ASSERT_FALSE(greta.ok());
+  EXPECT_EQ(greta.status().code(), StatusCode::kOutOfRange);
+  EXPECT_EQ(greta.status().message(),
+            "frame 0 (number 0): BAP 32 (l_shoulder_flexion) = -2147483648 in 100000 = 180 deg leaves int32 in "
+            "1e-5 rad");
+  EXPECT_TRUE(WriteBapText(t).ok());  // canonical never converts
 }
 
 TEST(BapWrite, LayoutsAreChecked) {
@@ -355,8 +416,13 @@ TEST(BapDialects, NamesAndLayouts) {
   EXPECT_EQ(LayoutForDialect(BapDialect::kVisage, t), (BapLayout{"3.2", 296, BapAngleUnit::kRadian1e5, false, true}));
   EXPECT_EQ(LayoutForDialect(BapDialect::kVreng, t), (BapLayout{"3.2", 186, BapAngleUnit::kHalfTurn1e5, false, false}));
   EXPECT_EQ(LayoutForDialect(BapDialect::kGreta, t), (BapLayout{"2.1", 295, BapAngleUnit::kRadian1e5, true, false}));
-  EXPECT_EQ(BapAngleUnitByName("halfturn"), BapAngleUnit::kHalfTurn1e5);
-  EXPECT_EQ(BapAngleUnitByName(BapAngleUnitName(BapAngleUnit::kRadian1e5)), BapAngleUnit::kRadian1e5);
+  BapTrack half = t;
+  half.angle_unit = BapAngleUnit::kHalfTurn1e5;
+  EXPECT_EQ(LayoutForDialect(BapDialect::kCanonical, half),
+            (BapLayout{"3.2", 186, BapAngleUnit::kHalfTurn1e5, false, false}));
+  EXPECT_EQ(LayoutForDialect(BapDialect::kVisage, half), (BapLayout{"3.2", 296, BapAngleUnit::kHalfTurn1e5, false, true}));
+  EXPECT_EQ(LayoutForDialect(BapDialect::kVreng, half), (BapLayout{"3.2", 186, BapAngleUnit::kHalfTurn1e5, false, false}));
+  EXPECT_EQ(LayoutForDialect(BapDialect::kGreta, half), (BapLayout{"2.1", 295, BapAngleUnit::kRadian1e5, true, false}));
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST(BapTable, NumbersNamesAndKinds) {
   EXPECT_EQ(Bap(181).kind, BapKind::kTranslation);
   EXPECT_EQ(Bap(181).unit, BapUnit::kLength);
   EXPECT_EQ(Bap(184).kind, BapKind::kRotation);
-  EXPECT_EQ(Bap(184).unit, BapUnit::kRadian1e5);
+  EXPECT_EQ(Bap(184).unit, BapUnit::kAngle);
   EXPECT_EQ(Bap(200).unit, BapUnit::kNone);
   EXPECT_TRUE(Bap(187).is_extension());
   EXPECT_FALSE(Bap(186).is_extension());
@@ -189,10 +189,10 @@ TEST(BapTable, PredScaleAndSteps) {
   EXPECT_EQ(BapStep(33, 0, BqpTable::kReference), 0);  // bap_quant 0: unquantised
 }
 
-TEST(BapTable, UnitsPerDegree) {
-  EXPECT_NEAR(180.0 * kBapUnitsPerDegree, 314159.27, 0.01);  // pi * 1e5 = 180 degrees
+TEST(BapTable, KindAndUnitNames) {
   EXPECT_EQ(BapKindName(BapKind::kTranslation), "translation");
-  EXPECT_EQ(BapUnitName(BapUnit::kRadian1e5), "1e-5 rad");
+  EXPECT_EQ(BapUnitName(BapUnit::kAngle), "angle");  // the track's angle unit (fba/bap_track.h)
+  EXPECT_EQ(BapUnitName(BapUnit::kLength), "length");
 }
 
 }  // namespace

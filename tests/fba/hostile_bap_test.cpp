@@ -75,13 +75,13 @@ TEST(HostileBap, Int32EdgesAreKeptAndBeyondAreRefused) {
                                     "h.bap:3: expected BAP 3 (sacroiliac_roll) within int32, found");
     EXPECT_NE(msg.find(value), std::string::npos) << msg;
   }
-  // In 100000 = 180 deg, the conversion to 1e-5 rad multiplies by pi: int32 / pi is the edge.
-  auto edge = ReadBapText("3.2 a 25 1\n" + mask + "\n0 683565275 -683565275 2147483647\n", Named("h.bap"));
+  // In 100000 = 180 deg too: values are kept as written, so int32 is the edge for every unit.
+  auto edge = ReadBapText("3.2 a 25 1\n" + mask + "\n0 2147483647 -2147483648 2147483647\n", Named("h.bap"));
   ASSERT_TRUE(edge.ok()) << edge.status().message();
-  EXPECT_EQ(edge->track.frames[0].value(3), 2147483646);
-  EXPECT_EQ(edge->track.frames[0].value(181), 2147483647);  // a translation: not converted
-  ErrorOf("3.2 a 25 1\n" + mask + "\n0 683565276 1 1\n",
-          "h.bap:3: expected BAP 3 (sacroiliac_roll) within int32 once converted from 100000 = 180 deg to 1e-5 rad");
+  EXPECT_EQ(edge->track.angle_unit, BapAngleUnit::kHalfTurn1e5);
+  EXPECT_EQ(edge->track.frames[0].value(3), 2147483647);
+  EXPECT_EQ(edge->track.frames[0].value(4), -2147483647 - 1);
+  ErrorOf("3.2 a 25 1\n" + mask + "\n0 2147483648 1 1\n", "h.bap:3: expected BAP 3 (sacroiliac_roll) within int32");
 }
 
 TEST(HostileBap, AbsurdHeaders) {
