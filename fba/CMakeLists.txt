@@ -15,5 +15,7 @@ target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
 # fba_render: face models, FAP-driven deformation, software rasterizer, picture metrics.
 # Depends on fba_core only, so the codec never links it.
 add_subdirectory(render)
+# fba_body: the humanoid, poses, BVH and BVH <-> BAP conversion (fba_core + Eigen).
+add_subdirectory(body)
 # fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries.
 add_subdirectory(video)
