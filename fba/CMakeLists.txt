@@ -17,5 +17,7 @@ target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
 add_subdirectory(render)
 # fba_body: the humanoid, poses, BVH and BVH <-> BAP conversion (fba_core + Eigen).
 add_subdirectory(body)
+# fba_body_render: the humanoid through the reference rasterizer (fba_render + fba_body).
+add_subdirectory(body_render)
 # fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries.
 add_subdirectory(video)

@@ -5,6 +5,7 @@ add_library(fba_body STATIC
   bvh.cpp
   bvh_convert.cpp
   humanoid.cpp
+  body_metrics.cpp
   joint_map.cpp
   pose.cpp
   rotation.cpp

@@ -12,6 +12,7 @@ add_library(fba_render STATIC
   metrics.cpp
   raster.cpp
   renderer.cpp
+  shading.cpp
 )
 target_link_libraries(fba_render PUBLIC fba_core)
 # Bit-identical renders on every machine: no fused multiply-add contraction.

@@ -8,25 +8,7 @@ namespace fba::render {
 namespace {
 
 // Light from the viewer's upper left (the face's right is the viewer's left, -x).
-constexpr Vec3f kLightDir{-0.42f, 0.52f, 0.74f};
-constexpr float kAmbient = 0.34f, kDiffuse = 0.78f;
-
-Vec3f Normalized(Vec3f v) {
-  const float len = Length(v);
-  return len > 0 ? v * (1.0f / len) : Vec3f{0, 0, 1};
-}
-
-Image Background(int width, int height, Rgb8 top, Rgb8 bottom) {
-  Image img(width, height);
-  for (int y = 0; y < height; ++y) {
-    const float k = height > 1 ? static_cast<float>(y) / static_cast<float>(height - 1) : 0.0f;
-    const Rgb8 c{static_cast<uint8_t>(std::lround(top.r + (bottom.r - top.r) * k)),
-                 static_cast<uint8_t>(std::lround(top.g + (bottom.g - top.g) * k)),
-                 static_cast<uint8_t>(std::lround(top.b + (bottom.b - top.b) * k))};
-    for (int x = 0; x < width; ++x) img.put(x, y, c);
-  }
-  return img;
-}
+constexpr Lighting kFaceLighting{{-0.42f, 0.52f, 0.74f}, 0.34f, 0.78f};
 
 }  // namespace
 
@@ -69,7 +51,7 @@ Renderer::Renderer(FaceModel model, RenderOptions options)
   camera_ = options_.camera ? *options_.camera
                             : FramingCamera(model_, static_cast<double>(options_.width) / options_.height);
   const int k = options_.supersample;
-  background_ = Background(options_.width * k, options_.height * k, options_.background_top, options_.background_bottom);
+  background_ = GradientBackground(options_.width * k, options_.height * k, options_.background_top, options_.background_bottom);
 }
 
 Renderer::Renderer(Renderer&& other) noexcept
@@ -101,56 +83,13 @@ void Renderer::RenderValues(const FapValues& values, Image& out) {
     return;
   }
   Rasterize(internal_);
-  if (out.width != options_.width || out.height != options_.height) out = Image(options_.width, options_.height);
-  const int iw = internal_.width, n = k * k;
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x)
-      for (int ch = 0; ch < 3; ++ch) {
-        int sum = 0;
-        for (int dy = 0; dy < k; ++dy)
-          for (int dx = 0; dx < k; ++dx)
-            sum += internal_.rgb[(static_cast<size_t>(y * k + dy) * static_cast<size_t>(iw) + static_cast<size_t>(x * k + dx)) * 3 + static_cast<size_t>(ch)];
-        out.rgb[out.index(x, y) + static_cast<size_t>(ch)] = static_cast<uint8_t>((sum + n / 2) / n);
-      }
+  Downsample(internal_, k, options_.width, options_.height, out);
 }
 
 void Renderer::Shade() {
-  const size_t n = posed_.size();
-  normals_.assign(n, Vec3f{});
-  for (const auto& t : model_.triangles) {
-    const Vec3f p0 = posed_[t[0]], p1 = posed_[t[1]], p2 = posed_[t[2]];
-    const Vec3f face = Cross(p1 - p0, p2 - p0);
-    normals_[t[0]] += face;
-    normals_[t[1]] += face;
-    normals_[t[2]] += face;
-  }
-  const Vec3f light = Normalized(kLightDir);
-  const Camera& cam = camera_;
-  const Vec3f forward = Normalized(cam.target - cam.eye);
-  const Vec3f right = Normalized(Cross(forward, cam.up));
-  const Vec3f up = Cross(right, forward);
+  AccumulateNormals(posed_, model_.triangles, normals_);
   const int k = options_.supersample;
-  const float w = static_cast<float>(options_.width * k), h = static_cast<float>(options_.height * k);
-  const float focal = static_cast<float>(0.5 * h / std::tan(cam.fov_y_degrees * 0.5 * 3.14159265358979323846 / 180.0));
-  constexpr float kNear = 1e-3f, kLimit = 1e6f;
-  screen_.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3f rel = posed_[i] - cam.eye;
-    const float zc = Dot(rel, forward);
-    ScreenVertex& s = screen_[i];
-    s.visible = zc > kNear;
-    if (!s.visible) continue;
-    s.inv_depth = 1.0f / zc;
-    s.x = 0.5f * w + Dot(rel, right) * focal * s.inv_depth;
-    s.y = 0.5f * h - Dot(rel, up) * focal * s.inv_depth;
-    s.visible = std::fabs(s.x) < kLimit && std::fabs(s.y) < kLimit;
-    Snap(s);
-    const float lit = kAmbient + kDiffuse * std::max(0.0f, Dot(Normalized(normals_[i]), light));
-    const ColorF c = model_.colors[i];
-    s.r = 255.0f * c.r * lit;
-    s.g = 255.0f * c.g * lit;
-    s.b = 255.0f * c.b * lit;
-  }
+  ShadeAndProject(posed_, normals_, model_.colors, camera_, kFaceLighting, options_.width * k, options_.height * k, screen_);
 }
 
 void Renderer::Rasterize(Image& target) {

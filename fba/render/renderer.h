@@ -12,16 +12,10 @@
 #include "fba/render/face_shapes.h"
 #include "fba/render/image.h"
 #include "fba/render/raster.h"
+#include "fba/render/shading.h"
 #include "fba/status.h"
 
 namespace fba::render {
-
-struct Camera {
-  Vec3f eye{0, 0, 8};
-  Vec3f target{0, 0, 0};
-  Vec3f up{0, 1, 0};
-  double fov_y_degrees = 20;
-};
 
 struct RenderOptions {
   int width = 512;

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
+#include "fba/body/body_metrics.h"
 #include "fba/body/bvh.h"
 #include "test_support.h"
 
@@ -19,29 +22,24 @@ inline Bvh ReadWalk() {
 }
 
 struct MotionError {
-  double max_rotation_degrees = 0;  // over every joint with rotation channels and frame
+  double max_rotation_degrees = 0;  // over the joints asked for (all with rotation channels if none)
   std::string worst_joint;
   double max_root_position = 0;     // BVH units
 };
 
-// Local rotation (as rotations, not channel values) and root position differences of two motions
-// of the same skeleton, over `joints` (all joints with rotation channels if empty).
 inline MotionError CompareMotions(const Bvh& a, const Bvh& b, const std::vector<std::string>& joints = {}) {
+  auto full = CompareBvhMotions(a, b);
+  EXPECT_TRUE(full.ok()) << full.status().message();
   MotionError e;
-  for (size_t f = 0; f < std::min(a.frames(), b.frames()); ++f) {
-    for (size_t i = 0; i < a.joints.size(); ++i) {
-      const BvhJoint& j = a.joints[i];
-      if (j.end_site || j.RotationOrder().empty()) continue;
-      if (!joints.empty() && std::find(joints.begin(), joints.end(), j.name) == joints.end()) continue;
-      const double d = Degrees(AngleOf(BvhLocalRotation(j, a.frame(f)).transpose() * BvhLocalRotation(b.joints[i], b.frame(f))));
-      if (d > e.max_rotation_degrees) {
-        e.max_rotation_degrees = d;
-        e.worst_joint = j.name;
-      }
+  if (!full.ok()) return e;
+  for (size_t i = 0; i < a.joints.size(); ++i) {
+    if (!joints.empty() && std::find(joints.begin(), joints.end(), a.joints[i].name) == joints.end()) continue;
+    if (full->per_joint[i].max > e.max_rotation_degrees) {
+      e.max_rotation_degrees = full->per_joint[i].max;
+      e.worst_joint = a.joints[i].name;
     }
-    const double p = (BvhLocalTranslation(a.joints[0], a.frame(f)) - BvhLocalTranslation(b.joints[0], b.frame(f))).norm();
-    e.max_root_position = std::max(e.max_root_position, p);
   }
+  e.max_root_position = full->root_position.max;
   return e;
 }
 
