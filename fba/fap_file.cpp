@@ -13,9 +13,18 @@
 #include <system_error>
 
 #include "fba/file_io.h"
+#include "fba/text_scan.h"
 
 namespace fba {
 namespace {
+
+using text::IsBlank;
+using text::Lines;
+using text::ParseDouble;
+using text::ParseInt64;
+using text::Quote;
+using text::Tokens;
+using text::Trim;
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 // Greta writes a 69th mask entry (its FAP array has a null FAP 0 and it prints indices
@@ -33,105 +42,6 @@ constexpr int64_t kMaxDeclaredFrames = std::numeric_limits<int32_t>::max();
 // A frame needs at least a 68-entry mask line (136 bytes) and a value line; reserving more
 // frames than the text could hold would let a header claim memory.
 constexpr size_t kMinBytesPerFrame = 2 * kNumFaps + 2;
-
-bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && IsBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && IsBlank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-// A token as it may appear inside a one-line message: bounded length, no control bytes.
-std::string Quote(std::string_view token) {
-  constexpr size_t kMaxShown = 40;
-  std::string out = "'";
-  for (size_t i = 0; i < token.size() && i < kMaxShown; ++i) {
-    const auto c = static_cast<unsigned char>(token[i]);
-    if (c >= 0x20 && c < 0x7F) {
-      out += static_cast<char>(c);
-    } else {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  if (token.size() > kMaxShown) out += "...";
-  return out + "'";
-}
-
-// Whitespace-separated tokens of one line, produced one at a time.
-class Tokens {
- public:
-  explicit Tokens(std::string_view line) : rest_(line) {}
-  bool Next(std::string_view& token) {
-    while (!rest_.empty() && IsBlank(rest_.front())) rest_.remove_prefix(1);
-    if (rest_.empty()) return false;
-    size_t n = 0;
-    while (n < rest_.size() && !IsBlank(rest_[n])) ++n;
-    token = rest_.substr(0, n);
-    rest_.remove_prefix(n);
-    return true;
-  }
-  // Counts the remaining tokens without consuming them.
-  int64_t CountRemaining() const {
-    Tokens copy = *this;
-    std::string_view ignored;
-    int64_t n = 0;
-    while (copy.Next(ignored)) ++n;
-    return n;
-  }
-
- private:
-  std::string_view rest_;
-};
-
-// The meaningful lines of the text: comments (first non-blank character '#') and blank lines
-// are skipped. Line ends may be LF, CRLF or a lone CR; numbering counts physical lines.
-class Lines {
- public:
-  explicit Lines(std::string_view text) : text_(text) {}
-  bool Next(std::string_view& line, int64_t& number) {
-    while (pos_ < text_.size()) {
-      const size_t start = pos_;
-      while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
-      std::string_view raw = text_.substr(start, pos_ - start);
-      if (pos_ < text_.size()) {
-        const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
-        pos_ += crlf ? 2 : 1;
-      }
-      ++physical_;
-      raw = Trim(raw);
-      if (raw.empty() || raw.front() == '#') continue;
-      line = raw;
-      number = physical_;
-      return true;
-    }
-    return false;
-  }
-  int64_t physical_lines() const { return physical_; }
-
- private:
-  std::string_view text_;
-  size_t pos_ = 0;
-  int64_t physical_ = 0;
-};
-
-bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {
-  out_of_range = false;
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (end != token.data() + token.size()) return false;
-  if (ec == std::errc::result_out_of_range) out_of_range = true;
-  return ec == std::errc() || out_of_range;
-}
-
-bool ParseDouble(std::string_view token, double& value) {
-  if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size() && std::isfinite(value);
-}
 
 bool IsMaskEntry(std::string_view token) { return token == "0" || token == "1"; }
 
