@@ -94,8 +94,13 @@ class RigBuilder {
       Put(Fp(3, 1 + e), Skin(er + 1, c));
       Put(Fp(3, 3 + e), Skin(er - 1, c));
       Put(Fp(3, 5 + e), parts_.pupil_center[e]);
-      Put(Fp(3, 7 + e), Skin(er, g_.eye_cols[e][0]));
-      Put(Fp(3, 11 + e), Skin(er, g_.eye_cols[e][1]));
+      // 14496-2 names the eye corners by side, not by inner/outer: 3.7 / 3.8 are the left
+      // corners (toward the face's left, +x) of the left / right eye, 3.11 / 3.12 their right
+      // corners. So the left eye's outer corner is 3.7 and its inner 3.11, while the right eye's
+      // inner corner is 3.8 and its outer 3.12 (the 68-point map of eos agrees, analysis.md §3.3).
+      const uint32_t inner = Skin(er, g_.eye_cols[e][0]), outer = Skin(er, g_.eye_cols[e][1]);
+      Put(Fp(3, 7 + e), e == 0 ? outer : inner);
+      Put(Fp(3, 11 + e), e == 0 ? inner : outer);
     }
     for (int k = 0; k < 3; ++k)
       for (int e = 0; e < 2; ++e) Put(Fp(4, 1 + 2 * k + e), Skin(g_.brow_row, Col(e == 0 ? BrowS(k) : -BrowS(k))));
