@@ -37,12 +37,15 @@ Result<FeaturePointId> ParseFeaturePoint(std::string_view text) {
   return id;
 }
 
-std::vector<FeaturePointId> AllFeaturePoints() {
-  std::vector<FeaturePointId> out;
-  for (int g = kFirstFeaturePointGroup; g <= kLastFeaturePointGroup; ++g)
-    for (int i = 1; i <= FeaturePointGroupSize(g); ++i)
-      out.push_back({static_cast<uint8_t>(g), static_cast<uint8_t>(i)});
-  return out;
+const std::vector<FeaturePointId>& AllFeaturePoints() {
+  static const std::vector<FeaturePointId> points = [] {
+    std::vector<FeaturePointId> out;
+    for (int g = kFirstFeaturePointGroup; g <= kLastFeaturePointGroup; ++g)
+      for (int i = 1; i <= FeaturePointGroupSize(g); ++i)
+        out.push_back({static_cast<uint8_t>(g), static_cast<uint8_t>(i)});
+    return out;
+  }();
+  return points;
 }
 
 void FeaturePointSet::set(FeaturePointId id, Vec3 p) {

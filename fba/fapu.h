@@ -19,7 +19,7 @@ int FeaturePointGroupSize(int group);  // 0 for groups outside 2..11
 bool IsValidFeaturePoint(FeaturePointId id);
 std::string FeaturePointName(FeaturePointId id);             // "3.5"
 Result<FeaturePointId> ParseFeaturePoint(std::string_view text);  // "3.5" -> {3, 5}
-std::vector<FeaturePointId> AllFeaturePoints();              // in group/index order
+const std::vector<FeaturePointId>& AllFeaturePoints();       // in group/index order (one static list)
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fba::render {
 namespace {
@@ -91,6 +92,67 @@ std::vector<Vec3f> Deformer::Pose(const FapFrame& frame) const {
   std::vector<Vec3f> out;
   Pose(EffectiveFapValues(frame), out);
   return out;
+}
+
+PointDeformer::PointDeformer(const FaceModel& model, const std::vector<uint32_t>& vertices) {
+  constexpr uint32_t kAbsent = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> local(model.vertex_count(), kAbsent);
+  FaceModel& m = subset_;
+  auto keep = [&](uint32_t v) {
+    if (local[v] != kAbsent) return;
+    local[v] = static_cast<uint32_t>(m.positions.size());
+    m.positions.push_back(model.positions[v]);
+    m.colors.push_back(model.colors[v]);
+    m.parts.push_back(model.parts[v]);
+  };
+  // A vertex may be asked for twice (two feature points on one vertex): it is posed once.
+  for (uint32_t v : vertices) keep(v);
+  for (const auto& eye : model.eyes)
+    if (eye && !eye->eyeball.empty()) keep(eye->eyeball.front());  // the eye rotation needs its pole
+  auto remap_weighted = [&](const std::vector<WeightedVertex>& list) {
+    std::vector<WeightedVertex> out;
+    for (const WeightedVertex& w : list)
+      if (local[w.vertex] != kAbsent) out.push_back({local[w.vertex], w.weight});
+    return out;
+  };
+  auto remap_plain = [&](const std::vector<uint32_t>& list) {
+    std::vector<uint32_t> out;
+    for (uint32_t v : list)
+      if (local[v] != kAbsent) out.push_back(local[v]);
+    return out;
+  };
+  m.name = model.name + " (feature-point subset)";
+  m.feature_points = model.feature_points;
+  m.units = model.units;
+  for (const auto& [id, v] : model.feature_vertices)
+    if (local[v] != kAbsent) m.feature_vertices.push_back({id, local[v]});
+  for (size_t n = 0; n < model.influences.size(); ++n)
+    for (const VertexInfluence& inf : model.influences[n])
+      if (local[inf.vertex] != kAbsent) m.influences[n].push_back({local[inf.vertex], inf.per_unit});
+  if (model.jaw) {
+    m.jaw = *model.jaw;
+    m.jaw->vertices = remap_weighted(model.jaw->vertices);
+  }
+  for (size_t e = 0; e < model.eyes.size(); ++e) {
+    if (!model.eyes[e]) continue;
+    EyeRig eye = *model.eyes[e];
+    eye.eyeball = remap_plain(model.eyes[e]->eyeball);  // keeps the pole first
+    eye.lids = remap_plain(model.eyes[e]->lids);
+    m.eyes[e] = std::move(eye);
+  }
+  m.head_pivot = model.head_pivot;
+  m.head = remap_weighted(model.head);
+  // The caller's order, duplicates included, as a gather list over the posed subset.
+  gather_.reserve(vertices.size());
+  for (uint32_t v : vertices) gather_.push_back(local[v]);
+  rest_.reserve(vertices.size());
+  for (uint32_t i : gather_) rest_.push_back(m.positions[i]);
+}
+
+void PointDeformer::Pose(const FapValues& values, std::vector<Vec3f>& out) {
+  Deformer(subset_).Pose(values, scratch_);
+  out.resize(gather_.size());
+  for (size_t i = 0; i < gather_.size(); ++i) out[i] = scratch_[gather_[i]];
 }
 
 }  // namespace fba::render

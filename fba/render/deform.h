@@ -23,6 +23,27 @@ class Deformer {
   const FaceModel& model_;
 };
 
+// Poses only some vertices of a model (typically its feature points) with exactly the
+// arithmetic of Deformer::Pose, so a fit that poses the model thousands of times per second
+// sees the very positions a render would. Copyable; keeps its own restricted copy of the rig.
+class PointDeformer {
+ public:
+  // Precondition: every vertex < model.vertex_count().
+  PointDeformer(const FaceModel& model, const std::vector<uint32_t>& vertices);
+
+  // out[i] is the posed position of vertices[i] (out is resized to the vertex count).
+  // Not const: it reuses a scratch buffer (one PointDeformer per thread).
+  void Pose(const FapValues& values, std::vector<Vec3f>& out);
+  size_t size() const { return gather_.size(); }
+  const std::vector<Vec3f>& rest() const { return rest_; }  // neutral positions, same order
+
+ private:
+  FaceModel subset_;              // each vertex asked for once, then eyeball poles the eyes need
+  std::vector<uint32_t> gather_;  // caller's index -> subset vertex
+  std::vector<Vec3f> rest_;
+  std::vector<Vec3f> scratch_;
+};
+
 // Rotation by `pitch` about +x, then `yaw` about +y, then `roll` about +z... composed as
 // R = Ry(yaw) * Rx(pitch) * Rz(roll); angles in radians, right-handed.
 struct Mat3 {

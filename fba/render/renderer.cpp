@@ -153,6 +153,19 @@ void Renderer::Shade() {
   }
 }
 
+std::optional<std::array<double, 2>> Renderer::ProjectToPixels(Vec3f p) const {
+  const Camera& cam = camera_;
+  const Vec3f forward = Normalized(cam.target - cam.eye);
+  const Vec3f right = Normalized(Cross(forward, cam.up));
+  const Vec3f up = Cross(right, forward);
+  const double w = options_.width, h = options_.height;
+  const double focal = 0.5 * h / std::tan(cam.fov_y_degrees * 0.5 * 3.14159265358979323846 / 180.0);
+  const Vec3f rel = p - cam.eye;
+  const double zc = Dot(rel, forward);
+  if (!(zc > 1e-3)) return std::nullopt;
+  return std::array<double, 2>{0.5 * w + Dot(rel, right) * focal / zc, 0.5 * h - Dot(rel, up) * focal / zc};
+}
+
 void Renderer::Rasterize(Image& target) {
   raster_.Begin(target, background_);
   for (const auto& t : model_.triangles) raster_.Draw(screen_[t[0]], screen_[t[1]], screen_[t[2]]);

@@ -3,6 +3,7 @@
 // bit-identical for identical input: one thread, fixed operation order, no fused multiply-add.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -47,6 +48,11 @@ class Renderer {
   Image Render(const FapFrame& frame);
   void Render(const FapFrame& frame, Image& out);
   void RenderValues(const FapValues& values, Image& out);
+
+  // Where a model-space point lands in the output picture (pixels, origin at the top-left
+  // corner, y down; the same projection the rasterizer uses, before sub-pixel snapping).
+  // nullopt for a point behind the camera.
+  std::optional<std::array<double, 2>> ProjectToPixels(Vec3f p) const;
 
   // Vertex positions of the last render (for vertex-error metrics).
   const std::vector<Vec3f>& posed_positions() const { return posed_; }
