@@ -3,6 +3,7 @@ add_library(fba_core
   fap_table.cpp
   fapu.cpp
   fap_file.cpp
+  text_scan.cpp
   file_io.cpp
   track_metrics.cpp
 )
@@ -13,3 +14,6 @@ target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
 add_subdirectory(render)
 # fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries.
 add_subdirectory(video)
+# fba_analysis: feature-point tracks to FAP tracks (Table 2 features, model fit). Links
+# fba_core, fba_render and Eigen.
+add_subdirectory(analysis)
