@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "fba/analysis/landmark_csv.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "fba/render/face_shapes.h"
@@ -101,7 +102,23 @@ render::Renderer MakeRenderer(const std::string& model, Size size, int supersamp
   return ValueOrThrow(render::Renderer::Create(ValueOrThrow(render::LoadModel(model)), options));
 }
 
+// --points-out: every feature point of the posed model that sits on a vertex, in model units
+// and projected to the output picture's pixels (the feature-point CSV of fba analyze).
+analysis::PointCsvFrame PosedFeaturePoints(const render::Renderer& renderer, int64_t frame_number, double time) {
+  analysis::PointCsvFrame out;
+  out.frame_number = frame_number;
+  out.time = time;
+  out.pixels.emplace();
+  for (const auto& [id, vertex] : renderer.model().feature_vertices) {
+    const render::Vec3f p = renderer.posed_positions()[vertex];
+    out.points.set(id, {p.x, p.y, p.z});
+    if (const auto px = renderer.ProjectToPixels(p)) out.pixels->set(id, {(*px)[0], (*px)[1], 0});
+  }
+  return out;
+}
+
 struct RenderArgs {
+  std::string points_out;
   std::string input, output, model = "default", size = "512x512";
   int frames = -1, supersample = 1;
 };
@@ -118,12 +135,15 @@ void RunRender(const RenderArgs& args) {
   render::FapHold hold;
   render::Image image;
   Progress progress("rendering", count);
+  analysis::PointCsvWriter points(true, true, true, false);
   for (size_t i = 0; i < count; ++i) {
     renderer.Render(hold.Apply(track.frames[i]), image);
     ThrowIfError(writer->Write(image));
+    if (!args.points_out.empty()) points.Add(PosedFeaturePoints(renderer, static_cast<int64_t>(i), track.time_of(i)));
     progress.Update(i + 1);
   }
   ThrowIfError(writer->Close());
+  if (!args.points_out.empty()) ThrowIfError(WriteFileAtomic(args.points_out, points.text()));
   std::printf("%s: %zu frames, %dx%d, %g fps, %s\n", args.output.c_str(), count, size.width, size.height, track.fps,
               writer->encoder_name().c_str());
 }
@@ -201,6 +221,8 @@ void AddRenderCommands(CLI::App& app) {
   render->add_option("--model", render_args->model, "face model: 'default' or a Candide-3 .wfm file");
   render->add_option("--frames", render_args->frames, "render only the first N frames");
   render->add_option("--supersample", render_args->supersample, "anti-aliasing: K x K samples per pixel (1..4)");
+  render->add_option("--points-out", render_args->points_out,
+                     "also write the posed feature points (model units and pixels) as a points CSV");
   render->callback([render_args] { RunRender(*render_args); });
 
   auto compare_args = std::make_shared<CompareArgs>();

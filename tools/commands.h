@@ -31,6 +31,7 @@ void AddSynthCommands(CLI::App& app);      // synth, profiles
 void AddRenderCommands(CLI::App& app);     // render, compare
 void AddBenchCommand(CLI::App& app);       // bench
 void AddDemoCommand(CLI::App& app);        // demo
+void AddAnalyzeCommand(CLI::App& app);     // analyze
 
 // `fba info FILE.fba`: implemented beside the codec commands.
 void PrintStreamInfo(const std::string& path);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   fba::cli::AddRenderCommands(app);
   fba::cli::AddBenchCommand(app);
   fba::cli::AddDemoCommand(app);
+  fba::cli::AddAnalyzeCommand(app);
 
   try {
     app.parse(argc, argv);
