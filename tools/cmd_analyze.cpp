@@ -128,13 +128,13 @@ void RunAnalyze(const AnalyzeArgs& args) {
   }
   if (args.input.empty()) throw CliError("analyze: give the landmark file IN (or --list-faps)");
   if (args.output.empty()) throw CliError("analyze: give -o OUT.fap");
-  const an::PointTrack points = ValueOrThrow(an::ReadLandmarkFile(args.input, ReadOptions(args)));
   an::AnalysisOptions options;
   options.method = MethodOf(args.method);
   options.fps = args.fps;
   options.smooth_seconds = args.smooth;
   options.model = &model;
   ParseNeutral(args.neutral, options);
+  const an::PointTrack points = ValueOrThrow(an::ReadLandmarkFile(args.input, ReadOptions(args)));
   std::optional<an::PointTrack> neutral_points;
   if (!args.neutral_file.empty()) {
     if (!args.neutral.empty()) throw CliError("analyze: give --neutral or --neutral-file, not both");

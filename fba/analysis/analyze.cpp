@@ -28,8 +28,12 @@ constexpr double kMaxPlausibleValue = 100000;
 // Frames of the fit's first pass, which measures the landmark noise.
 constexpr size_t kNoiseSampleFrames = 48;
 
+// "file:line: frame N", for messages about one frame.
 std::string FrameName(const PointTrack& track, const PointFrame& f) {
-  return track.source + ": frame " + std::to_string(f.frame_number) + " (line " + std::to_string(f.line) + ")";
+  return track.source + ":" + std::to_string(f.line) + ": frame " + std::to_string(f.frame_number);
+}
+std::string NeutralName(const PointTrack& track, const PointFrame& f) {
+  return track.source + ":" + std::to_string(f.line) + ": neutral frame " + std::to_string(f.frame_number);
 }
 
 struct Neutral {
@@ -53,7 +57,7 @@ Result<Neutral> NeutralFromTrack(const PointTrack& track, std::vector<std::strin
   if (!best) return InvalidArgument(track.source + ": no frame with landmarks to take as the neutral face");
   const PointFrame& f = track.frames[*best];
   n.points = f.points;
-  n.what = "neutral " + FrameName(track, f);
+  n.what = NeutralName(track, f);
   n.report.frame_index = *best;
   if (f.neutral_score && track.neutral_evidence_threshold) {
     char score[32];
@@ -101,7 +105,7 @@ Result<Neutral> ChooseNeutral(const PointTrack& track, const AnalysisOptions& op
         return InvalidArgument(FrameName(track, f) + " has no landmarks (the tracker failed there); it cannot be the neutral");
       Neutral n;
       n.points = f.points;
-      n.what = "neutral " + FrameName(track, f);
+      n.what = NeutralName(track, f);
       n.report = {"frame " + std::to_string(f.frame_number) + " (named)", i, true};
       return n;
     }
@@ -296,7 +300,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
   detail::AlignFaceFrame(frame, neutral.points, model.feature_points, tracked);
   const FeaturePointSet neutral_face = frame.Apply(neutral.points);
   const auto units = ComputeFapUnits(neutral_face);
-  if (!units.ok()) return InvalidArgument(neutral.what + ": " + units.status().message() + " (an impossible neutral face)");
+  if (!units.ok()) return InvalidArgument(neutral.what + ": " + units.status().message());
   result.units = *units;
 
   const std::vector<FeaturePointId> rigid = RigidPoints(neutral_face, tracked);

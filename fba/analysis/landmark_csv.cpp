@@ -226,6 +226,10 @@ Status ReadOpenFace(CsvText& csv, const LandmarkReadOptions& options, PointTrack
   IbugColumns cols;
   FBA_RETURN_IF_ERROR(three_d ? FindIbugColumns(csv, "XYZ", "OpenFace 3-D landmarks X_0..X_67, Y_0..Y_67, Z_0..Z_67", cols)
                               : FindIbugColumns(csv, "xy", "OpenFace 2-D landmarks x_0..x_67, y_0..y_67", cols));
+  // The landmark set not read is still checked: a broken cell there means a broken file.
+  IbugColumns other;
+  const bool check_other = three_d ? csv.Has("x_0") && FindIbugColumns(csv, "xy", "", other).ok()
+                                   : csv.Has("X_0") && FindIbugColumns(csv, "XYZ", "", other).ok();
   track.dimensions = three_d ? 3 : 2;
   track.format = three_d ? "OpenFace 2.x CSV, 3-D landmarks X/Y/Z (mm, camera frame)"
                          : "OpenFace 2.x CSV, 2-D landmarks x/y (pixels)";
@@ -286,6 +290,10 @@ Status ReadOpenFace(CsvText& csv, const LandmarkReadOptions& options, PointTrack
       frame.neutral_score = std::clamp(1.0 - strongest / kOpenFaceAuScale, 0.0, 1.0);
     }
     FBA_RETURN_IF_ERROR(ReadIbug(csv, cols, fields, line, frame.points));
+    if (check_other) {
+      FeaturePointSet unused;
+      FBA_RETURN_IF_ERROR(ReadIbug(csv, other, fields, line, unused));
+    }
     if (!frame.valid) {
       ++track.invalid_rows;
       frame.points = FeaturePointSet{};

@@ -23,7 +23,7 @@ namespace an = fba::analysis;
 namespace bench = fba::bench;
 
 struct Args {
-  std::string csv, plot, corpus, corpus_csv, speed_csv;
+  std::string csv, plot, corpus, corpus_csv, speed_csv, check_csv;
   bool speed = false, quick = false;
   int speed_frames = 20000;
 };
@@ -32,7 +32,7 @@ struct Args {
   std::fprintf(stderr,
                "fba-analysis-bench: %s\n"
                "usage: fba-analysis-bench [--csv FILE] [--plot FILE.svg] [--corpus DIR --corpus-csv FILE]\n"
-               "                          [--speed [--speed-frames N] [--speed-csv FILE]] [--quick]\n",
+               "                          [--speed [--speed-frames N] [--speed-csv FILE]] [--check-csv FILE] [--quick]\n",
                why);
   std::exit(2);
 }
@@ -53,6 +53,7 @@ Args Parse(int argc, char** argv) {
     else if (arg == "--speed-frames") a.speed_frames = std::atoi(value().c_str());
     else if (arg == "--speed-csv") a.speed_csv = value();
     else if (arg == "--quick") a.quick = true;
+    else if (arg == "--check-csv") a.check_csv = value();
     else Usage(("unknown argument " + arg).c_str());
   }
   if (a.speed_frames < 100) Usage("--speed-frames must be at least 100");
@@ -143,12 +144,16 @@ int main(int argc, char** argv) {
   const Args args = Parse(argc, argv);
   const fba::render::FaceModel model = fba::render::DefaultFace();
   std::vector<bench::LoopCase> cases = bench::DefaultCases();
-  if (args.quick) cases.resize(4);
+  if (args.quick) cases = bench::CheckCases();
   const auto results = OrDie(bench::RunClosedLoop(cases, bench::DefaultConditions(), model));
   PrintSummary(results);
   const std::string csv = bench::AccuracyCsv(results);
   if (!args.csv.empty()) OrDie(fba::WriteFileAtomic(args.csv, csv));
   if (!args.plot.empty()) OrDie(fba::WriteFileAtomic(args.plot, bench::AccuracySvg(csv)));
+  if (!args.check_csv.empty()) {
+    const auto check = OrDie(bench::RunClosedLoop(bench::CheckCases(), bench::DefaultConditions(), model));
+    OrDie(fba::WriteFileAtomic(args.check_csv, bench::AccuracyCsv(check)));
+  }
   if (!args.corpus.empty()) {
     const auto rows = OrDie(bench::AnalyzeCorpus(args.corpus, model));
     int outside = 0;

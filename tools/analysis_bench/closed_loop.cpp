@@ -147,6 +147,10 @@ std::vector<LoopCase> DefaultCases() {
   return out;
 }
 
+std::vector<LoopCase> CheckCases() {
+  return {{"joy", 1.0, 1, false}, {"surprise", 1.0, 3, true}, {"worry", 0.75, 1, false}, {"hopeful", 0.75, 3, true}};
+}
+
 std::vector<LoopCondition> DefaultConditions() {
   std::vector<LoopCondition> out;
   for (const char* points : {"model", "68pt"})
@@ -194,7 +198,9 @@ Result<FapTrack> SynthesizeCase(const LoopCase& c, double rotation_deg) {
 
 analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const LoopCondition& condition,
                               uint64_t noise_seed) {
-  const auto camera = render::Renderer::Create(model, {.width = kRenderSize, .height = kRenderSize});
+  render::RenderOptions options;
+  options.width = options.height = kRenderSize;
+  const auto camera = render::Renderer::Create(model, options);
   const PosedTrack posed = PoseTrack(truth, model, *camera);
   return PointsOf(posed, condition, noise_seed, PixelsPerUnit(model, *camera));
 }
@@ -250,8 +256,9 @@ std::optional<double> TargetOf(const LoopResult& r, int fap) {
 Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases,
                                               const std::vector<LoopCondition>& conditions,
                                               const render::FaceModel& model) {
-  FBA_ASSIGN_OR_RETURN(const render::Renderer camera,
-                       render::Renderer::Create(model, {.width = kRenderSize, .height = kRenderSize}));
+  render::RenderOptions render_options;
+  render_options.width = render_options.height = kRenderSize;
+  FBA_ASSIGN_OR_RETURN(const render::Renderer camera, render::Renderer::Create(model, render_options));
   const double ppu = PixelsPerUnit(model, camera);
   std::vector<LoopResult> results;
   for (const LoopCondition& c : conditions)
