@@ -25,6 +25,7 @@ using text::Quote;
 
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr size_t kMaxColumns = 100000;  // far beyond any tracker's output; bounds the header
+constexpr double kMaxCoordinate = 1e7;  // beyond any image or scene, and squares stay finite
 // OpenFace rates AU intensity 0..5; below 1 (FACS "trace") no AU is visibly present, which is
 // what a neutral face is.
 constexpr double kOpenFaceAuScale = 5.0;
@@ -104,6 +105,13 @@ class CsvText {
     if (ParseDouble(cell, out)) return Status::Ok();
     return Error(line, "column " + Quote(name(column)) + ": expected a finite number, found " + Quote(cell));
   }
+  // A landmark coordinate: a finite number of a size coordinates have (pixels, mm, model units).
+  Status Coordinate(const std::vector<std::string_view>& fields, int column, int64_t line, double& out) const {
+    FBA_RETURN_IF_ERROR(Number(fields, column, line, out));
+    if (std::fabs(out) <= kMaxCoordinate) return Status::Ok();
+    return Error(line, "column " + Quote(name(column)) + ": expected a coordinate within +-1e7, found " +
+                           Quote(fields[static_cast<size_t>(column)]));
+  }
   Status Integer(const std::vector<std::string_view>& fields, int column, int64_t line, int64_t& out) const {
     const std::string_view cell = fields[static_cast<size_t>(column)];
     bool out_of_range = false;
@@ -158,7 +166,7 @@ Status ReadIbug(const CsvText& csv, const IbugColumns& cols, const std::vector<s
   for (int i = 0; i < kIbugPointCount; ++i) {
     double v[3] = {0, 0, 0};
     for (int d = 0; d < cols.dims; ++d)
-      FBA_RETURN_IF_ERROR(csv.Number(fields, cols.column[static_cast<size_t>(d)][static_cast<size_t>(i)], line, v[d]));
+      FBA_RETURN_IF_ERROR(csv.Coordinate(fields, cols.column[static_cast<size_t>(d)][static_cast<size_t>(i)], line, v[d]));
     landmarks[static_cast<size_t>(i)] = {v[0], v[1], v[2]};
   }
   points = MapIbug68(landmarks);
@@ -409,9 +417,9 @@ Status ReadPoints(CsvText& csv, const LandmarkReadOptions& options, PointTrack& 
     if (frame.points.get(*id))
       return csv.Error(line, "point " + FeaturePointName(*id) + " appears twice in frame " + std::to_string(number));
     Vec3 p;
-    FBA_RETURN_IF_ERROR(csv.Number(fields, x_col, line, p.x));
-    FBA_RETURN_IF_ERROR(csv.Number(fields, y_col, line, p.y));
-    if (z_col >= 0) FBA_RETURN_IF_ERROR(csv.Number(fields, z_col, line, p.z));
+    FBA_RETURN_IF_ERROR(csv.Coordinate(fields, x_col, line, p.x));
+    FBA_RETURN_IF_ERROR(csv.Coordinate(fields, y_col, line, p.y));
+    if (z_col >= 0) FBA_RETURN_IF_ERROR(csv.Coordinate(fields, z_col, line, p.z));
     frame.points.set(*id, p);
     if (time_col >= 0) {
       double t = 0;

@@ -378,18 +378,24 @@ std::string AccuracySvg(const std::string& csv) {
   left.title = "Closed loop: mean RMS error of the Table 2 FAPs, head rotation +-20 deg";
   left.x_label = "landmark noise sigma, pixels at 512x512";
   left.y_label = "RMS error / smallest Table 3 std";
-  int colour = 0;
+  // One colour per input (points and dimensions), Table 2 dashed beside the fit.
+  std::vector<std::string> inputs;
+  auto colour_of = [&](const std::string& series) {
+    const std::string input = series.substr(series.find(' ') + 1);
+    auto it = std::find(inputs.begin(), inputs.end(), input);
+    if (it == inputs.end()) it = inputs.insert(inputs.end(), input);
+    return static_cast<int>(it - inputs.begin());
+  };
   for (const auto& [series, cells] : relative) {
     cli::PlotSeries s;
     s.label = series;
-    s.color = colour / 4 + (series.rfind("table2", 0) == 0 ? 4 : 0);
+    s.color = colour_of(series);
     s.dashed = series.rfind("table2", 0) == 0;
     for (const auto& [noise, sum] : cells) {
       s.x.push_back(noise);
       s.y.push_back(sum.first / sum.second);
     }
     left.series.push_back(std::move(s));
-    ++colour;
   }
   cli::PlotSeries bound;
   bound.label = "target std / 4";
@@ -399,13 +405,14 @@ std::string AccuracySvg(const std::string& csv) {
   bound.y = {0.25, 0.25};
   left.series.push_back(bound);
   cli::PlotPanel right;
-  right.title = "Each Table 2 FAP at 1 px noise, +-20 deg head rotation";
+  right.title = "Each Table 2 FAP at 1 px noise, +-20 deg head rotation (squares: table2)";
   right.x_label = "FAP number";
   right.y_label = "RMS error / smallest Table 3 std";
   for (const auto& [series, points] : per_fap) {
     cli::PlotSeries s;
     s.label = series;
-    s.markers_only = true;
+    s.color = colour_of(series);
+    s.markers_only = series.rfind("table2", 0) == 0;  // the fit as a line through its FAPs
     for (const auto& [x, y] : points) {
       s.x.push_back(x);
       s.y.push_back(y);
