@@ -229,6 +229,16 @@ Status FinishTrack(PointTrack& track, const CsvText& csv) {
   return Status::Ok();
 }
 
+// A frame of a one-row-per-frame format: numbered by its `frame` column, or by its position.
+Result<PointFrame> StartFrame(const CsvText& csv, const std::vector<std::string_view>& fields, int64_t line,
+                              int frame_col, const PointTrack& track) {
+  PointFrame frame;
+  frame.line = line;
+  frame.frame_number = static_cast<int64_t>(track.frames.size());
+  if (frame_col >= 0) FBA_RETURN_IF_ERROR(csv.Integer(fields, frame_col, line, frame.frame_number));
+  return frame;
+}
+
 Status ReadOpenFace(CsvText& csv, const LandmarkReadOptions& options, PointTrack& track) {
   const bool three_d = !options.use_2d && csv.Has("X_0");
   IbugColumns cols;
@@ -262,10 +272,7 @@ Status ReadOpenFace(CsvText& csv, const LandmarkReadOptions& options, PointTrack
   for (;;) {
     FBA_ASSIGN_OR_RETURN(const bool more, csv.NextRow(fields, line));
     if (!more) break;
-    PointFrame frame;
-    frame.line = line;
-    frame.frame_number = static_cast<int64_t>(track.frames.size());
-    if (frame_col >= 0) FBA_RETURN_IF_ERROR(csv.Integer(fields, frame_col, line, frame.frame_number));
+    FBA_ASSIGN_OR_RETURN(PointFrame frame, StartFrame(csv, fields, line, frame_col, track));
     if (face_col >= 0) {
       int64_t face = 0;
       FBA_RETURN_IF_ERROR(csv.Integer(fields, face_col, line, face));
@@ -332,10 +339,7 @@ Status ReadPyFeat(CsvText& csv, const LandmarkReadOptions&, PointTrack& track) {
   for (;;) {
     FBA_ASSIGN_OR_RETURN(const bool more, csv.NextRow(fields, line));
     if (!more) break;
-    PointFrame frame;
-    frame.line = line;
-    frame.frame_number = static_cast<int64_t>(track.frames.size());
-    if (frame_col >= 0) FBA_RETURN_IF_ERROR(csv.Integer(fields, frame_col, line, frame.frame_number));
+    FBA_ASSIGN_OR_RETURN(PointFrame frame, StartFrame(csv, fields, line, frame_col, track));
     if (AllLandmarksMissing(cols, fields)) {
       frame.valid = false;
       ++track.invalid_rows;

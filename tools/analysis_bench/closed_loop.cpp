@@ -340,6 +340,17 @@ std::vector<std::string> SplitComma(const std::string& line) {
   return out;
 }
 
+// The target at 1 px: RMS within a quarter of the Table 3 std.
+cli::PlotSeries TargetLine(double x0, double x1) {
+  cli::PlotSeries line;
+  line.label = "target std / 4";
+  line.css_color = "#555";
+  line.dashed = true;
+  line.x = {x0, x1};
+  line.y = {0.25, 0.25};
+  return line;
+}
+
 }  // namespace
 
 std::string AccuracySvg(const std::string& csv) {
@@ -397,13 +408,7 @@ std::string AccuracySvg(const std::string& csv) {
     }
     left.series.push_back(std::move(s));
   }
-  cli::PlotSeries bound;
-  bound.label = "target std / 4";
-  bound.css_color = "#555";
-  bound.dashed = true;
-  bound.x = {0, 2};
-  bound.y = {0.25, 0.25};
-  left.series.push_back(bound);
+  left.series.push_back(TargetLine(0, 2));
   cli::PlotPanel right;
   right.title = "Each Table 2 FAP at 1 px noise, +-20 deg head rotation (squares: table2)";
   right.x_label = "FAP number";
@@ -419,13 +424,7 @@ std::string AccuracySvg(const std::string& csv) {
     }
     right.series.push_back(std::move(s));
   }
-  cli::PlotSeries line25;
-  line25.label = "target std / 4";
-  line25.css_color = "#555";
-  line25.dashed = true;
-  line25.x = {3, 54};
-  line25.y = {0.25, 0.25};
-  right.series.push_back(line25);
+  right.series.push_back(TargetLine(3, 54));
   return cli::RenderSvgPlot({left, right});
 }
 
