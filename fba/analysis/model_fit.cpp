@@ -354,11 +354,11 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
     halvings = 0;
     const bool stalled = objective >= best - kFitStationary * best;
     best = std::min(best, objective);
+    saved = {rotation_, translation_, scale_, v_};
     if (stalled) {
       converged = true;
       break;
     }
-    saved = {rotation_, translation_, scale_, v_};
     Eigen::VectorXd step;
     if (d == 3) {
       step = solver.gain * r - solver.prior * v_;
@@ -378,8 +378,7 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
     for (int c = 0; c < m; ++c) moved = std::max(moved, std::fabs(step(np + c)) * column_scale_[static_cast<size_t>(c)]);
     if (moved < kFitTolerance * model_es_ * 1024) {
       converged = true;
-      best = std::numeric_limits<double>::infinity();  // the objective of the state after the step
-      PoseModel(solver, y);
+      PoseModel(solver, y);  // the objective of the state after this last, small step
       double after = lambda * scale_ * scale_ * v_.squaredNorm();
       for (int i : solver.points) {
         const auto k = static_cast<size_t>(i);
@@ -390,8 +389,11 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
       return after;
     }
   }
-  if (!std::isfinite(best)) return best;
-  // The loop ended on a rejected or an unfinished step: the state is `saved` or better.
+  // Stationary, out of iterations, or a step that is not finite: the best state evaluated.
+  rotation_ = saved.rotation;
+  translation_ = saved.translation;
+  scale_ = saved.scale;
+  v_ = saved.v;
   return best;
 }
 
