@@ -263,6 +263,7 @@ void Smooth(std::vector<std::array<double, kNumFaps>>& values, const std::vector
 }
 
 int32_t RoundValue(double v) {
+  if (!std::isfinite(v)) return 0;  // never reached: estimates are checked before they are kept
   const double r = std::round(v);
   return static_cast<int32_t>(std::clamp(r, static_cast<double>(std::numeric_limits<int32_t>::min()),
                                          static_cast<double>(std::numeric_limits<int32_t>::max())));
