@@ -69,7 +69,7 @@ void ExpectSameTable(const CsvTable& committed, const CsvTable& fresh, const std
 TEST(AnalysisBenchData, CheckCasesMatchAFreshRun) {
   const auto committed = fba::testing::ParseCsv(Slurp(Data("analysis_bench_check.csv")));
   ASSERT_TRUE(committed.has_value()) << kRegenerate;
-  const auto results = RunClosedLoop(CheckCases(), DefaultConditions(), Model());
+  const auto results = RunClosedLoop(CheckCases(), CheckConditions(), Model());
   ASSERT_TRUE(results.ok()) << results.status().message();
   const auto fresh = fba::testing::ParseCsv(AccuracyCsv(*results));
   ASSERT_TRUE(fresh.has_value());

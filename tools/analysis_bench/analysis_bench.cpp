@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   if (!args.csv.empty()) OrDie(fba::WriteFileAtomic(args.csv, csv));
   if (!args.plot.empty()) OrDie(fba::WriteFileAtomic(args.plot, bench::AccuracySvg(csv)));
   if (!args.check_csv.empty()) {
-    const auto check = OrDie(bench::RunClosedLoop(bench::CheckCases(), bench::DefaultConditions(), model));
+    const auto check = OrDie(bench::RunClosedLoop(bench::CheckCases(), bench::CheckConditions(), model));
     OrDie(fba::WriteFileAtomic(args.check_csv, bench::AccuracyCsv(check)));
   }
   if (!args.corpus.empty()) {

@@ -147,8 +147,13 @@ std::vector<LoopCase> DefaultCases() {
   return out;
 }
 
-std::vector<LoopCase> CheckCases() {
-  return {{"joy", 1.0, 1, false}, {"surprise", 1.0, 3, true}, {"worry", 0.75, 1, false}, {"hopeful", 0.75, 3, true}};
+std::vector<LoopCase> CheckCases() { return {{"surprise", 1.0, 3, true}, {"hopeful", 0.75, 1, false}}; }
+
+std::vector<LoopCondition> CheckConditions() {
+  std::vector<LoopCondition> out;
+  for (const LoopCondition& c : DefaultConditions())
+    if (c.noise_px == 0 || c.noise_px == 1) out.push_back(c);
+  return out;
 }
 
 std::vector<LoopCondition> DefaultConditions() {

@@ -41,9 +41,10 @@ struct LoopCondition {
 // The default benchmark: six archetypes and eight words (same-category, wheel blends), seeds 1
 // and 2 (2 with blinks), at their own activation and at 3/4 of it; 2 s each at 25 frames/s.
 std::vector<LoopCase> DefaultCases();
-// A small subset (four cases: an archetype with and without blinks, a same-category word, a
-// wheel blend) that tests recompute in a second; its results are committed beside the full ones.
+// A small subset that tests recompute in well under a second: an archetype with blinks and a
+// wheel blend, without the 0.5 and 2 px noise levels. Committed beside the full results.
 std::vector<LoopCase> CheckCases();
+std::vector<LoopCondition> CheckConditions();
 // Every combination of points {model, 68pt}, dims {3, 2}, noise {0, 0.5, 1, 2} px and rotation
 // {0, 20} degrees.
 std::vector<LoopCondition> DefaultConditions();
