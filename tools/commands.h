@@ -32,6 +32,7 @@ void AddRenderCommands(CLI::App& app);     // render, compare
 void AddBenchCommand(CLI::App& app);       // bench
 void AddDemoCommand(CLI::App& app);        // demo
 void AddRecognizeCommand(CLI::App& app);   // recognize
+void AddAnalyzeCommand(CLI::App& app);     // analyze
 
 // `fba info FILE.fba`: implemented beside the codec commands.
 void PrintStreamInfo(const std::string& path);

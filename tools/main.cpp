@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   fba::cli::AddBenchCommand(app);
   fba::cli::AddDemoCommand(app);
   fba::cli::AddRecognizeCommand(app);
+  fba::cli::AddAnalyzeCommand(app);
 
   try {
     app.parse(argc, argv);
