@@ -42,6 +42,16 @@ std::optional<std::string> SelectOutOfRange(const CodingState& st) {
 // must match the encoder's closed loop; a .fap reader refuses anything outside 0..63.
 int OutputWeight(int reconstructed) { return std::clamp(reconstructed, 0, kMaxHighLevelWeight); }
 
+VisemeParams ForFapFile(VisemeParams v) {
+  v.blend = OutputWeight(v.blend);
+  return v;
+}
+ExpressionParams ForFapFile(ExpressionParams e) {
+  e.intensity1 = OutputWeight(e.intensity1);
+  e.intensity2 = OutputWeight(e.intensity2);
+  return e;
+}
+
 }  // namespace
 
 FapFrame FrameForOutput(const DecodedFrame& decoded) {
@@ -50,9 +60,61 @@ FapFrame FrameForOutput(const DecodedFrame& decoded) {
   out.mask = decoded.frame.mask | decoded.mirrored;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
     if (out.has(fap)) out.values[static_cast<size_t>(fap - 1)] = decoded.frame.value(fap);
-  if (out.has(1)) out.viseme = decoded.frame.viseme;
-  if (out.has(2)) out.expression = decoded.frame.expression;
+  if (out.has(1)) out.viseme = ForFapFile(decoded.frame.viseme);
+  if (out.has(2)) out.expression = ForFapFile(decoded.frame.expression);
   return out;
+}
+
+Status TrackBuilder::Repeat(int64_t until_slot, std::vector<FapFrame>& frames, const std::string& source_name) {
+  if (until_slot <= next_slot_) return Status::Ok();
+  if (until_slot - next_slot_ > kMaxFilledTrackFrames - static_cast<int64_t>(frames.size()))
+    return OutOfRange(source_name + ": filling the " + std::to_string(until_slot - next_slot_) +
+                      " frames skipped from frame slot " + std::to_string(next_slot_) + " would take the track past " +
+                      std::to_string(kMaxFilledTrackFrames) + " frames; keep the gaps instead (fba decode --keep-gaps)");
+  // A skipped slot shows the held values; the flags belong to the plane that sent them.
+  FapFrame held = last_;
+  held.viseme.def = 0;
+  held.expression.init_face = 0;
+  held.expression.def = 0;
+  for (; next_slot_ < until_slot; ++next_slot_) {
+    held.frame_number = next_slot_;
+    frames.push_back(held);
+  }
+  return Status::Ok();
+}
+
+Status TrackBuilder::Add(const DecodedFrame& decoded, std::vector<FapFrame>& frames, const std::string& source_name) {
+  const int64_t slot = decoded.plane.frame_index;
+  if (options_.fill_skipped && next_slot_ >= 0) FBA_RETURN_IF_ERROR(Repeat(slot, frames, source_name));
+  FapFrame out = FrameForOutput(decoded);
+  if (options_.hold_explicit) {
+    // D holds every FAP it has output; keep them in the mask with those values. FAPs 1 and 2
+    // hold their weights and selects, not the one-plane flags.
+    const FapMask given = out.mask;
+    written_ |= given;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+      if (written_.test(static_cast<size_t>(fap - 1)) && !given.test(static_cast<size_t>(fap - 1)))
+        out.values[static_cast<size_t>(fap - 1)] = decoded.frame.value(fap);
+    if (written_.test(0) && !given.test(0)) {
+      out.viseme = ForFapFile(decoded.frame.viseme);
+      out.viseme.def = 0;
+    }
+    if (written_.test(1) && !given.test(1)) {
+      out.expression = ForFapFile(decoded.frame.expression);
+      out.expression.init_face = 0;
+      out.expression.def = 0;
+    }
+    out.mask = written_;
+  }
+  frames.push_back(out);
+  last_ = out;
+  next_slot_ = slot + 1;
+  return Status::Ok();
+}
+
+Status TrackBuilder::Finish(int64_t frame_slots, std::vector<FapFrame>& frames, const std::string& source_name) {
+  if (!options_.fill_skipped || next_slot_ < 0) return Status::Ok();
+  return Repeat(frame_slots, frames, source_name);
 }
 
 StreamDecoder::StreamDecoder(DecoderOptions options) : options_(std::move(options)) {}
@@ -403,6 +465,7 @@ DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& 
   decoder.Push(bytes);
   decoder.PushEnd();
   DecodedFrame frame;
+  TrackBuilder builder(options.output);
   for (;;) {
     auto ev = decoder.Next(frame);
     if (!ev.ok()) {
@@ -411,10 +474,14 @@ DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& 
     }
     if (*ev == DecodeEvent::kEndOfStream) {
       result.end_code = decoder.end_code_seen();
+      result.error = builder.Finish(decoder.frame_slots(), result.track.frames, options.source_name);
       break;
     }
     if (*ev == DecodeEvent::kFrame) {
-      result.track.frames.push_back(FrameForOutput(frame));
+      if (Status st = builder.Add(frame, result.track.frames, options.source_name); !st.ok()) {
+        result.error = std::move(st);
+        break;
+      }
       if (result.frames.empty()) result.track.fps = frame.plane.frame_rate;
       result.frames.push_back(frame);
     }

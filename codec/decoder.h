@@ -18,11 +18,27 @@
 
 namespace fba::codec {
 
+// How decoded planes become the FapTrack a .fap file holds (DecodeResult::track, fba decode).
+// The defaults make a track that Xface, Greta and VREng play as D decodes it.
+struct TrackOutputOptions {
+  // A frame for every frame slot, the slots skip_frames skips included: a skipped slot repeats
+  // the held values (D's output does not change there, its def/init_face flags are 0), so the
+  // frames are numbered 0, 1, 2, ... and play at the stream's rate. false: only the coded
+  // planes, numbered by their frame slots (gaps where the stream skips frames).
+  bool fill_skipped = true;
+  // Once the stream has given a FAP a value (coded, or by D's left/right copy), the FAP stays in
+  // the written mask with D's held value until the track ends, so players that zero a FAP
+  // outside the mask (Xface, Greta) show the face D shows. false: each frame's coded mask plus
+  // its left/right copies only, zeros elsewhere (FrameForOutput).
+  bool hold_explicit = true;
+};
+
 struct DecoderOptions {
   std::string source_name = "<stream>";  // prefix of every error and warning
   bool lr_copy = true;                   // D's left/right mirroring after each plane (§5.5)
   bool resync = false;                   // on an error, skip to the next plane start code
   ArithCoder::Rewind rewind = ArithCoder::Rewind::kRecommended;  // §6.5 rule (kReferenceD = D)
+  TrackOutputOptions output = {};        // how DecodeStream builds DecodeResult::track
 };
 
 // Warnings a decoder keeps; later ones are counted (dropped_warnings()) and one more line says
@@ -54,9 +70,35 @@ struct DecodedFrame {
   PlaneInfo plane;
 };
 
-// The frame as a .fap writer should see it: the coded mask plus the mirrored FAPs, values
-// outside that mask zero.
+// One plane's frame with only what the plane itself gives: the coded mask plus the mirrored
+// FAPs, values outside that mask zero (the reference encoder's reconstruction file keeps the
+// coded mask the same way).
 FapFrame FrameForOutput(const DecodedFrame& decoded);
+
+// Skipped slots are filled only while the track stays within this many frames (11.6 hours at
+// 25 frames/s, about 350 MB of frames): a few bits of skip_frames stand for 15 frames each,
+// so a hostile stream could otherwise ask for billions.
+inline constexpr int64_t kMaxFilledTrackFrames = int64_t{1} << 20;
+
+// Turns decoded planes, in order, into the frames of a .fap track (TrackOutputOptions).
+class TrackBuilder {
+ public:
+  explicit TrackBuilder(TrackOutputOptions options = {}) : options_(options) {}
+  // Appends the frames of one plane: with fill_skipped, first the slots skipped since the last
+  // frame appended (repeating it), then the plane's own frame. Fails, appending nothing, when
+  // filling would take the track past kMaxFilledTrackFrames; `source_name` starts the message.
+  Status Add(const DecodedFrame& decoded, std::vector<FapFrame>& frames, const std::string& source_name);
+  // With fill_skipped, appends the slots skipped after the last plane, up to `frame_slots`
+  // (StreamDecoder::frame_slots() at the end of the stream); the same limit applies.
+  Status Finish(int64_t frame_slots, std::vector<FapFrame>& frames, const std::string& source_name);
+
+ private:
+  Status Repeat(int64_t until_slot, std::vector<FapFrame>& frames, const std::string& source_name);
+  TrackOutputOptions options_;
+  FapMask written_;        // hold_explicit: every FAP the stream has given a value so far
+  FapFrame last_;          // the last frame appended
+  int64_t next_slot_ = -1;  // slot of the next frame to append; -1 before the first plane
+};
 
 enum class DecodeEvent { kFrame, kNeedMoreData, kEndOfStream };
 
@@ -77,6 +119,8 @@ class StreamDecoder {
 
   const std::vector<std::string>& warnings() const { return warnings_; }
   double frame_rate() const { return fps_; }
+  // Frame slots so far: every decoded plane's, and the slots its skip_frames skip.
+  int64_t frame_slots() const { return next_frame_index_; }
   bool stream_has_frame_rate() const { return saw_frame_rate_; }
   uint64_t bit_position() const { return pos_; }
   size_t buffered_bytes() const { return buf_.size(); }
@@ -130,7 +174,7 @@ class StreamDecoder {
 };
 
 struct DecodeResult {
-  FapTrack track;  // FrameForOutput of every frame; fps = the first plane's rate (30 if none)
+  FapTrack track;  // TrackBuilder over every frame (options.output); fps = the first plane's rate (30 if none)
   std::vector<DecodedFrame> frames;
   std::vector<std::string> warnings;
   Status error;     // ok, or why decoding stopped (the frames before it are kept)

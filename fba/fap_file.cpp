@@ -7,6 +7,8 @@
 // tokens are never collected into containers, and the header's frame count is only a hint.
 #include "fba/fap_file.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -466,14 +468,16 @@ class FapParser {
   bool warned_one_value_ = false;
 };
 
-// The writer's name must read back as the same name: it sits between the version and the
-// fps, so only line breaks (which would end the header) and outer blanks cannot survive.
-std::string HeaderName(const std::string& name) {
-  std::string out = name;
-  for (char& c : out) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return std::string(Trim(out));
+// Beyond these the players fail: Greta's disk reader keeps FAP 1 and 2 fields in arrays of
+// 8000 frames on the stack (SEMAINE-3.1 @ 7e21c23b, Greta FAPData.cpp ReadFapFile); VREng
+// keeps the frame count and frame numbers in 16 bits (philippedax/vreng, src/model/bap.cpp).
+constexpr int64_t kGretaHighLevelFrames = 8000;
+constexpr int64_t kVrengMaxFrames = 65535;
+
+std::string FormatRate(double fps) {
+  std::array<char, 32> buf{};
+  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), fps).ptr;
+  return std::string(buf.data(), end);
 }
 
 void AppendInt(std::string& out, int64_t value) {
@@ -494,20 +498,65 @@ Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions option
   return ReadFapText(text, options);
 }
 
+std::string FapHeaderName(std::string_view name) {
+  std::string out(name);
+  if (out.size() > kMaxFapHeaderName) {
+    size_t cut = kMaxFapHeaderName;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;  // not inside a character
+    out.resize(cut);
+  }
+  for (char& c : out) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u <= 0x20 || u == 0x7F) c = '_';
+  }
+  return out.empty() ? "fba" : out;
+}
+
+std::vector<std::string> FapPlayerWarnings(const FapTrack& track, std::string_view file_name,
+                                           std::string_view rate_option) {
+  std::vector<std::string> warnings;
+  const std::string prefix = std::string(file_name) + ": ";
+  if (track.fps != std::floor(track.fps)) {
+    const std::string rate = FormatRate(track.fps);
+    warnings.push_back(prefix + "frame rate " + rate +
+                       " is not a whole number: Greta reads the rate as an integer and loads no frames, Xface "
+                       "truncates it to " + std::to_string(static_cast<int>(track.fps)) + " frames/s; " +
+                       std::string(rate_option) + " writes a whole rate");
+  }
+  for (size_t i = 0; i < track.frames.size(); ++i) {
+    if (track.frames[i].frame_number == static_cast<int64_t>(i)) continue;
+    warnings.push_back(prefix + "frame " + std::to_string(i) + " is numbered " +
+                       std::to_string(track.frames[i].frame_number) + ", not " + std::to_string(i) +
+                       ": Xface indexes its frames by number and crashes past the count, VREng waits for numbers "
+                       "that do not come; those players need the numbers 0.." +
+                       std::to_string(track.frames.size() - 1) + " in order");
+    break;
+  }
+  for (size_t i = static_cast<size_t>(kGretaHighLevelFrames); i < track.frames.size(); ++i) {
+    if (!track.frames[i].has(1) && !track.frames[i].has(2)) continue;
+    warnings.push_back(prefix + "frame " + std::to_string(i) + " carries FAP 1/2: Greta's disk reader keeps their fields " +
+                       "in " + std::to_string(kGretaHighLevelFrames) + "-frame arrays and overflows them");
+    break;
+  }
+  if (static_cast<int64_t>(track.frames.size()) > kVrengMaxFrames) {
+    warnings.push_back(prefix + std::to_string(track.frames.size()) + " frames: VREng counts frames in 16 bits (at most " +
+                       std::to_string(kVrengMaxFrames) + ")");
+  }
+  return warnings;
+}
+
 std::string WriteFapText(const FapTrack& track) {
-  std::string out = "2.1 " + HeaderName(track.name) + " ";
-  // Shortest representation that parses back to the same double.
-  std::array<char, 32> buf{};
-  const auto fps_end = std::to_chars(buf.data(), buf.data() + buf.size(), track.fps).ptr;
-  out.append(buf.data(), fps_end);
-  out += ' ';
+  std::string out = "2.1 " + FapHeaderName(track.name) + " " + FormatRate(track.fps) + " ";
   AppendInt(out, static_cast<int64_t>(track.frames.size()));
   out += '\n';
   out.reserve(out.size() + track.frames.size() * (2 * kNumFaps + 8 * kNumFaps));
+  // Every mask and value line ends with one blank: Greta's network reader (ReadFapBuffer) steps
+  // from value to value by searching the next blank, so without it the last entry of a line
+  // runs into the next line.
   for (const FapFrame& frame : track.frames) {
     for (int fap = 1; fap <= kNumFaps; ++fap) {
-      if (fap > 1) out += ' ';
       out += frame.has(fap) ? '1' : '0';
+      out += ' ';
     }
     out += '\n';
     AppendInt(out, frame.frame_number);
@@ -529,7 +578,7 @@ std::string WriteFapText(const FapTrack& track) {
       out += ' ';
       AppendInt(out, frame.value(fap));
     }
-    out += '\n';
+    out += " \n";
   }
   return out;
 }

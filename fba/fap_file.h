@@ -2,6 +2,7 @@
 // real files and a writer of canonical version 2.1.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -30,7 +31,32 @@ struct FapReadResult {
 Result<FapReadResult> ReadFapText(std::string_view text, const FapReadOptions& options = {});
 Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions options = {});
 
-// Canonical 2.1: header, then a 68-entry mask line and a value line per frame, LF line ends.
+// Canonical 2.1 in the layout the players people use read (Xface, Greta's disk and network
+// readers, VREng; the conventions of every writer in the corpus): the header line
+// `2.1 NAME FPS COUNT` with no trailing blank, then per frame a 68-entry mask line and a value
+// line (frame number, then the masked values), each ending with one blank, LF line ends. NAME is
+// FapHeaderName(track.name); FPS is the shortest text that reads back as the same rate (an
+// integer rate is written as an integer); COUNT is the number of frames written. Frame numbers
+// are written as the track holds them.
 std::string WriteFapText(const FapTrack& track);
+
+// Longest header name written: with the longest rate and count the header line stays well
+// inside VREng's 80-byte line buffer.
+inline constexpr size_t kMaxFapHeaderName = 32;
+
+// The name as the header carries it: one token (Xface and Greta read the name with `>>` /
+// `%s`, so a blank would shift every later field), i.e. blanks and control characters become
+// '_'; at most kMaxFapHeaderName bytes (cut at a UTF-8 character boundary); "fba" when empty.
+std::string FapHeaderName(std::string_view name);
+
+// What the players people use would misplay in `track` as written by WriteFapText, one line
+// each, prefixed with `file_name`: a frame rate that is not a whole number (Greta reads the rate
+// as an integer and loads no frames, Xface truncates it to a short; `rate_option` names the
+// option that writes another rate), frame numbers other than 0..COUNT-1 in order (Xface indexes
+// its frames by number, VREng waits for the numbers it counts), FAP 1/2 fields beyond frame
+// 8000 (Greta's disk reader keeps them in 8000-frame arrays), more than 65535 frames (VREng
+// counts frames in 16 bits).
+std::vector<std::string> FapPlayerWarnings(const FapTrack& track, std::string_view file_name,
+                                           std::string_view rate_option);
 
 }  // namespace fba

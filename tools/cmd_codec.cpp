@@ -2,7 +2,7 @@
 //
 //   fba encode IN.fap -o OUT.fba [--quant Q] [--max-error E] [--intra-period N] [--start-codes]
 //                                [--ranges R] [--mirror-pairs]
-//   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy]
+//   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy] [--keep-gaps] [--coded-mask-only] [--fps F]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
 // decodes frame by frame as the bytes arrive (a pipe works). Files are written atomically.
@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -131,6 +132,9 @@ struct DecodeArgs {
   std::string output;
   bool resync = false;
   bool no_lr_copy = false;
+  bool keep_gaps = false;
+  bool coded_mask_only = false;
+  std::optional<double> fps;
 };
 
 void RunDecode(const DecodeArgs& a) {
@@ -144,8 +148,13 @@ void RunDecode(const DecodeArgs& a) {
   opt.lr_copy = !a.no_lr_copy;
   opt.resync = a.resync;
   codec::StreamDecoder decoder(opt);
+  codec::TrackOutputOptions output;
+  output.fill_skipped = !a.keep_gaps;
+  output.hold_explicit = !a.coded_mask_only;
+  codec::TrackBuilder builder(output);
   FapTrack track;
   track.name = is_stdin ? "fba" : std::filesystem::path(name).stem().string();
+  size_t planes = 0;
   codec::DecodedFrame frame;
   std::vector<uint8_t> chunk(1 << 16);
   Status failure;
@@ -158,10 +167,12 @@ void RunDecode(const DecodeArgs& a) {
     }
     switch (*ev) {
       case codec::DecodeEvent::kFrame:
-        if (track.frames.empty()) track.fps = frame.plane.frame_rate;
-        track.frames.push_back(codec::FrameForOutput(frame));
+        if (planes++ == 0) track.fps = frame.plane.frame_rate;
+        failure = builder.Add(frame, track.frames, name);
+        done = !failure.ok();
         break;
       case codec::DecodeEvent::kEndOfStream:
+        failure = builder.Finish(decoder.frame_slots(), track.frames, name);
         done = true;
         break;
       case codec::DecodeEvent::kNeedMoreData: {
@@ -181,9 +192,10 @@ void RunDecode(const DecodeArgs& a) {
   if (!is_stdin) ::close(fd);
   PrintWarnings(decoder.warnings());
   if (!failure.ok())
-    throw CliError(failure.message() + " (" + std::to_string(track.frames.size()) +
-                   " frames decoded before it; no output written)");
+    throw CliError(failure.message() + " (" + std::to_string(planes) + " frames decoded before it; no output written)");
   if (track.frames.empty()) throw CliError(name + ": stream holds no frames");
+  if (a.fps) track.fps = *a.fps;
+  PrintWarnings(FapPlayerWarnings(track, a.output == "-" ? "<stdout>" : a.output, "--fps RATE"));
   ThrowIfError(WriteFileAtomic(a.output, WriteFapText(track)));
 }
 
@@ -219,6 +231,18 @@ void AddCodecCommands(CLI::App& app) {
   dec->add_flag("--resync", dec_args->resync, "on a corrupt plane, skip to the next plane start code and go on");
   dec->add_flag("--no-lr-copy", dec_args->no_lr_copy,
                 "do not copy a left/right FAP to its missing twin (on by default, as the reference decoder)");
+  dec->add_flag("--keep-gaps", dec_args->keep_gaps,
+                "write only the coded frames, numbered by their frame slots, so frames the stream skips leave gaps "
+                "(default: a skipped frame repeats the held values and frames are numbered 0, 1, 2, ...; Xface, "
+                "Greta and VREng misplay gaps)");
+  dec->add_flag("--coded-mask-only", dec_args->coded_mask_only,
+                "write each frame's coded mask (plus left/right copies) only (default: a FAP stays in the mask with "
+                "its held value once the stream has given it one, so players that zero masked-out FAPs, like "
+                "Xface and Greta, show the decoder's face)");
+  dec->add_option("--fps", dec_args->fps,
+                  "write this frame rate in the header instead of the stream's (frames are not resampled); e.g. a "
+                  "whole rate for Greta, which reads the rate as an integer")
+      ->check(CLI::Range(1e-3, 1000.0));
   dec->callback([dec_args] { RunDecode(*dec_args); });
 }
 

@@ -98,6 +98,7 @@ void RunSynth(const SynthArgs& args) {
   options.words = &words;
   const auto resolved = ValueOrThrow(syn::ResolveTimeline(timeline, options));
   const FapTrack track = ValueOrThrow(syn::SynthesizeTimeline(timeline, options));
+  PrintWarnings(std::cerr, FapPlayerWarnings(track, args.output == "-" ? "<stdout>" : args.output, "a whole --fps"));
   ThrowIfError(WriteFileAtomic(args.output, WriteFapText(track)));
 
   // The summary goes to stdout, unless stdout carries the track itself.

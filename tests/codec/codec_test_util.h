@@ -88,6 +88,29 @@ inline std::vector<uint8_t> EncodeFrameAtATime(const FapTrack& track, const Enco
   return streamed;
 }
 
+// What a decoder's default track (TrackOutputOptions::hold_explicit) shows for a track coded
+// losslessly without left/right copies, restated from the rule: a FAP stays in the mask from the
+// first frame that has it, holding the last value it was given; FAP 1/2 hold their selects and
+// weights but not their one-frame flags.
+inline FapTrack WithHeldValues(const FapTrack& track) {
+  FapTrack out = track;
+  FapMask seen;
+  FapFrame last;
+  for (FapFrame& f : out.frames) {
+    for (int fap = 1; fap <= kNumFaps; ++fap) {
+      if (f.has(fap) || !seen.test(static_cast<size_t>(fap - 1))) continue;
+      f.set(fap, last.value(fap));
+      if (fap == 1) f.viseme = {last.viseme.select1, last.viseme.select2, last.viseme.blend, 0};
+      if (fap == 2)
+        f.expression = {last.expression.select1, last.expression.intensity1, last.expression.select2,
+                        last.expression.intensity2, 0, 0};
+    }
+    seen |= f.mask;
+    last = f;
+  }
+  return out;
+}
+
 // Coded values and masks equal (frame numbers aside).
 inline void ExpectSameFaps(const FapTrack& want, const FapTrack& got) {
   ASSERT_EQ(want.frames.size(), got.frames.size());

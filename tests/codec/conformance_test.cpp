@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codec/decoder.h"
@@ -30,9 +31,13 @@ std::vector<ManifestRow> ReadManifest() {
   std::ifstream in(fba::testing::SourceDir() / "conformance" / "manifest.csv");
   std::vector<ManifestRow> rows;
   std::string line;
-  std::getline(in, line);  // header
+  bool header = true;
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;  // notes on why hashes changed
+    if (std::exchange(header, false)) {
+      EXPECT_EQ(line, "file,expect,stream_md5,decoded_fap_md5,frames,error,covers");
+      continue;
+    }
     const std::vector<std::string> f = fba::testing::SplitCsvLine(line);
     if (f.size() != 7) {
       ADD_FAILURE() << "bad manifest line: " << line;
@@ -94,6 +99,7 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
     opt.source_name = row.file;
     const DecodeResult whole = DecodeStream(stream, opt);
     StreamDecoder dec(opt);
+    TrackBuilder builder;
     std::vector<FapFrame> frames;
     size_t fed = 0;
     DecodedFrame f;
@@ -104,8 +110,13 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
         error = ev.status();
         break;
       }
-      if (*ev == DecodeEvent::kEndOfStream) break;
-      if (*ev == DecodeEvent::kFrame) frames.push_back(FrameForOutput(f));
+      if (*ev == DecodeEvent::kEndOfStream) {
+        ASSERT_TRUE(builder.Finish(dec.frame_slots(), frames, row.file).ok());
+        break;
+      }
+      if (*ev == DecodeEvent::kFrame) {
+        ASSERT_TRUE(builder.Add(f, frames, row.file).ok());
+      }
       if (*ev == DecodeEvent::kNeedMoreData) {
         if (fed < stream.size()) dec.Push(std::string_view(stream).substr(fed++, 1));
         else dec.PushEnd();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "codec/decoder.h"
+#include "codec_test_util.h"
 #include "codec/encoder.h"
 #include "fba/fap_file.h"
 #include "test_support.h"
@@ -46,11 +47,13 @@ TEST(Corpus, LosslessOrAClearRangeError) {
       EXPECT_NE(enc.status().message().find(" value "), std::string::npos) << enc.status().message();
       continue;
     }
+    // The decoder's default track holds FAPs that leave the mask (TrackOutputOptions).
     const DecodeResult dec = DecodeStream(enc->bytes, {.lr_copy = false});
     ASSERT_TRUE(dec.error.ok()) << dec.error.message();
     ASSERT_EQ(dec.track.frames.size(), read->track.frames.size());
+    const FapTrack held = codec::testing::WithHeldValues(read->track);
     for (size_t i = 0; i < dec.track.frames.size(); ++i) {
-      FapFrame want = read->track.frames[i];
+      FapFrame want = held.frames[i];
       want.frame_number = static_cast<int64_t>(i);
       ASSERT_EQ(dec.track.frames[i], want) << "frame " << i;
     }

@@ -112,7 +112,9 @@ TEST(HostileStream, LargestSkipsKeepFrameIndexAndTimeExact) {
   ASSERT_TRUE(other.ok());
   EXPECT_FALSE(other->AddFrame(track.frames[0], {.frames_to_skip = kMaxFramesToSkip + 1}).ok());
 
-  const DecodeResult r = DecodeStream(bytes, Named("big-skip.fba"));
+  DecoderOptions gaps = Named("big-skip.fba");
+  gaps.output.fill_skipped = false;
+  const DecodeResult r = DecodeStream(bytes, gaps);
   ASSERT_TRUE(r.error.ok()) << r.error.message();
   ASSERT_EQ(r.frames.size(), 6u);
   constexpr int64_t kMax = kMaxFramesToSkip;
@@ -123,7 +125,14 @@ TEST(HostileStream, LargestSkipsKeepFrameIndexAndTimeExact) {
     EXPECT_DOUBLE_EQ(r.frames[i].plane.time_seconds, static_cast<double>(expected_index[i]) / 25.0) << i;
   }
   testing::ExpectSameFaps(track, r.track);
-  ExpectStreamedEqualsWhole(bytes, Named("big-skip.fba"), {4096});
+  ExpectStreamedEqualsWhole(bytes, gaps, {4096});
+  // Filled, these skips would be 33 M frames: the track builder stops with a clear error.
+  const DecodeResult filled = DecodeStream(bytes, Named("big-skip.fba"));
+  EXPECT_EQ(filled.error.code(), StatusCode::kOutOfRange);
+  EXPECT_NE(filled.error.message().find("big-skip.fba: filling the 16777216 frames skipped"), std::string::npos)
+      << filled.error.message();
+  EXPECT_NE(filled.error.message().find("--keep-gaps"), std::string::npos);
+  EXPECT_LE(filled.track.frames.size(), static_cast<size_t>(kMaxFilledTrackFrames));
 }
 
 // ---- the largest alphabets ------------------------------------------------------------------

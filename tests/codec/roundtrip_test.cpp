@@ -117,7 +117,10 @@ TEST(RoundTrip, MaskChangeForcesIntraPlane) {
   }
   const DecodeResult dec = DecodeStream(enc->bytes, {.lr_copy = false});
   ASSERT_TRUE(dec.error.ok()) << dec.error.message();
-  ExpectSameFaps(a, dec.track);
+  ExpectSameFaps(testing::WithHeldValues(a), dec.track);  // FAPs that left the mask are held
+  const DecodeResult coded = DecodeStream(enc->bytes, {.lr_copy = false, .output = {.hold_explicit = false}});
+  ASSERT_TRUE(coded.error.ok()) << coded.error.message();
+  ExpectSameFaps(a, coded.track);  // the coded masks
 }
 
 TEST(RoundTrip, ValueBeyondEveryRangeCodeIsAClearError) {

@@ -141,6 +141,7 @@ TEST_P(FapCorpus, RoundTripsThroughTheWriter) {
   ASSERT_TRUE(second.ok()) << second.status().message();
   FapTrack expected = first->track;
   expected.version = "2.1";  // the writer always writes canonical 2.1
+  expected.name = FapHeaderName(expected.name);  // one short token
   EXPECT_EQ(second->track, expected);
   EXPECT_TRUE(second->warnings.empty());
   EXPECT_EQ(WriteFapText(second->track), text);

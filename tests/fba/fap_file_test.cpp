@@ -6,6 +6,8 @@
 
 #include <initializer_list>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace fba {
 namespace {
@@ -378,21 +380,117 @@ FapTrack SampleTrack() {
   return track;
 }
 
+// The players' conventions (Xface FapFile.cpp, Greta FAPData.cpp, VREng bap.cpp; every writer in
+// the corpus): the name one token, no blank after the header's count, one blank at the end of
+// every mask and value line.
 TEST(FapWrite, CanonicalLayout) {
   const std::string text = WriteFapText(SampleTrack());
-  EXPECT_EQ(text.substr(0, text.find('\n')), "2.1 my take  2 29.97 3");
+  EXPECT_EQ(text.substr(0, text.find('\n')), "2.1 my_take__2 29.97 3");
   EXPECT_EQ(text.find('\r'), std::string::npos);
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_NE(text.find("\n" + Mask({1, 3, 49}) + "\n3 1 4 20 1 -120 56000\n"), std::string::npos);
-  EXPECT_NE(text.find("\n" + Mask({2, 68}) + "\n1000 1 63 2 10 0 1 7\n"), std::string::npos);
-  EXPECT_NE(text.find("\n" + Mask({}) + "\n0\n"), std::string::npos);
+  EXPECT_NE(text.find("\n" + Mask({1, 3, 49}) + " \n3 1 4 20 1 -120 56000 \n"), std::string::npos);
+  EXPECT_NE(text.find("\n" + Mask({2, 68}) + " \n1000 1 63 2 10 0 1 7 \n"), std::string::npos);
+  EXPECT_NE(text.find("\n" + Mask({}) + " \n0 \n"), std::string::npos);
+}
+
+TEST(FapWrite, EveryMaskAndValueLineEndsWithOneBlankTheHeaderWithNone) {
+  const std::string text = WriteFapText(SampleTrack());
+  size_t start = 0;
+  int line = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    ASSERT_NE(end, std::string::npos);
+    const std::string_view l(text.data() + start, end - start);
+    ASSERT_FALSE(l.empty());
+    if (line == 0) {
+      EXPECT_NE(l.back(), ' ') << l;
+    } else {
+      EXPECT_EQ(l.back(), ' ') << "line " << line + 1;
+      EXPECT_NE(l[l.size() - 2], ' ') << "line " << line + 1;
+    }
+    start = end + 1;
+    ++line;
+  }
+  EXPECT_EQ(line, 1 + 2 * 3);
 }
 
 TEST(FapWrite, WriteThenReadIsIdentity) {
-  const FapTrack track = SampleTrack();
+  FapTrack track = SampleTrack();
+  track.name = "my_take";
   const auto r = ReadOk(WriteFapText(track));
   EXPECT_EQ(r.track, track);
   EXPECT_TRUE(r.warnings.empty());
+}
+
+TEST(FapWrite, HeaderNameIsOneShortToken) {
+  EXPECT_EQ(FapHeaderName("AU Interpolation_2"), "AU_Interpolation_2");
+  EXPECT_EQ(FapHeaderName("a\tb\nc\rd\x7f"), "a_b_c_d_");
+  EXPECT_EQ(FapHeaderName(""), "fba");
+  EXPECT_EQ(FapHeaderName(R"(C:\Users\balci\Work\FACE\exml2fap\files\TempFile)"), R"(C:\Users\balci\Work\FACE\exml2fa)");  // 32 bytes
+  EXPECT_EQ(FapHeaderName(std::string(500, 'x')).size(), kMaxFapHeaderName);
+  // A cut never splits a UTF-8 character: 31 ASCII bytes, then a 2-byte character.
+  EXPECT_EQ(FapHeaderName(std::string(31, 'a') + "\xC3\xA9tail"), std::string(31, 'a'));
+  // The longest header still fits VREng's 80-byte line buffer.
+  FapTrack track;
+  track.name = std::string(200, 'n');
+  track.fps = 0.30000000000000004;
+  track.frames.resize(1);
+  const std::string text = WriteFapText(track);
+  EXPECT_LT(text.find('\n'), 78u);
+}
+
+TEST(FapWrite, WholeRatesAreWrittenAsIntegers) {
+  for (const double fps : {25.0, 30.0, 1.0, 240.0}) {
+    FapTrack track;
+    track.fps = fps;
+    track.frames.resize(1);
+    const std::string header = WriteFapText(track).substr(0, WriteFapText(track).find('\n'));
+    EXPECT_EQ(header, "2.1 fba " + std::to_string(static_cast<int>(fps)) + " 1");
+    EXPECT_TRUE(FapPlayerWarnings(track, "t.fap", "--fps").empty());
+  }
+}
+
+bool AnyContains(const std::vector<std::string>& lines, const std::string& needle) {
+  for (const std::string& l : lines)
+    if (l.find(needle) != std::string::npos) return true;
+  return false;
+}
+
+TEST(FapWrite, PlayerWarningsNameThePlayersAndTheOption) {
+  FapTrack track;
+  track.frames.resize(3);
+  for (size_t i = 0; i < 3; ++i) track.frames[i].frame_number = static_cast<int64_t>(i);
+  for (const double fps : {12.5, 30000.0 / 1001.0, 0.5}) {
+    track.fps = fps;
+    const auto w = FapPlayerWarnings(track, "out.fap", "--fps RATE");
+    ASSERT_EQ(w.size(), 1u) << fps;
+    EXPECT_EQ(w[0].find("out.fap: frame rate "), 0u) << w[0];
+    EXPECT_TRUE(AnyContains(w, "Greta")) << w[0];
+    EXPECT_TRUE(AnyContains(w, "Xface truncates it to " + std::to_string(static_cast<int>(fps)))) << w[0];
+    EXPECT_TRUE(AnyContains(w, "--fps RATE")) << w[0];
+  }
+  track.fps = 25;
+  EXPECT_TRUE(FapPlayerWarnings(track, "out.fap", "--fps").empty());
+  track.frames[2].frame_number = 7;  // a gap
+  EXPECT_TRUE(AnyContains(FapPlayerWarnings(track, "out.fap", "--fps"), "frame 2 is numbered 7"));
+  track.frames[0].frame_number = 1;  // 1-based
+  EXPECT_TRUE(AnyContains(FapPlayerWarnings(track, "out.fap", "--fps"), "frame 0 is numbered 1"));
+}
+
+TEST(FapWrite, LongTrackWarnings) {
+  FapTrack track;
+  track.frames.resize(8001);
+  for (size_t i = 0; i < track.frames.size(); ++i) track.frames[i].frame_number = static_cast<int64_t>(i);
+  EXPECT_TRUE(FapPlayerWarnings(track, "t.fap", "--fps").empty());  // Greta's arrays only hold FAP 1/2
+  track.frames[7999].mask.set(0);
+  EXPECT_TRUE(FapPlayerWarnings(track, "t.fap", "--fps").empty());  // frame 7999 still fits
+  track.frames[8000].mask.set(1);
+  EXPECT_TRUE(AnyContains(FapPlayerWarnings(track, "t.fap", "--fps"), "frame 8000 carries FAP 1/2: Greta"));
+  track.frames.resize(65536);
+  for (size_t i = 0; i < track.frames.size(); ++i) track.frames[i].frame_number = static_cast<int64_t>(i);
+  EXPECT_TRUE(AnyContains(FapPlayerWarnings(track, "t.fap", "--fps"), "65536 frames: VREng"));
+  track.frames.resize(65535);
+  EXPECT_FALSE(AnyContains(FapPlayerWarnings(track, "t.fap", "--fps"), "VREng"));
 }
 
 TEST(FapWrite, ReadWriteReadIsIdentityAndVersionBecomes21) {
@@ -418,9 +516,9 @@ TEST(FapWrite, EmptyNameAndLineBreaksInNames) {
   FapTrack track;
   track.name = "";
   track.frames.resize(1);
-  EXPECT_EQ(ReadOk(WriteFapText(track)).track.name, "");
+  EXPECT_EQ(ReadOk(WriteFapText(track)).track.name, "fba");
   track.name = " two\nlines\r ";
-  EXPECT_EQ(ReadOk(WriteFapText(track)).track.name, "two lines");
+  EXPECT_EQ(ReadOk(WriteFapText(track)).track.name, "_two_lines__");
 }
 
 }  // namespace

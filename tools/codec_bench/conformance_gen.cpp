@@ -6,7 +6,8 @@
 // conformance/vector_defs.h (shared with tests/codec/conformance_test.cpp, which checks the
 // committed files against the same definitions). For every vector the manifest records the
 // md5 of the stream and of its decoded .fap text (fba::WriteFapText of the decoded track with
-// the default decoder options); for the must-fail vectors, the exact error message.
+// the default decoder options, i.e. what `fba decode` writes); for the must-fail vectors, the
+// exact error message. Lines starting with '#' say why hashes changed (kManifestNotes).
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -28,6 +29,16 @@ std::string CsvQuote(const std::string& s) {
   return out + "\"";
 }
 
+// Why the hashes are what they are; kept with the manifest so that a reviewer sees a change's
+// reason beside it. One '#' line each.
+constexpr const char* kManifestNotes[] = {
+    "# decoded_fap_md5 is the md5 of the .fap text fba decode writes by default (WriteFapText of DecodeResult::track).",
+    "# It changed for every vector with the player conventions of issue 17: every mask and value line ends with one",
+    "# blank (Greta's network reader needs it); a FAP stays in the mask with the decoder's held value once the stream",
+    "# has given it one (Xface and Greta zero masked-out FAPs; this changes the values of mask_change);",
+    "# frames the stream skips are written, repeating the held values, so frame numbers have no gaps (skip_frames).",
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,7 +48,9 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir / "vectors");
-  std::string manifest = "file,expect,stream_md5,decoded_fap_md5,frames,error,covers\n";
+  std::string manifest;
+  for (const char* note : kManifestNotes) manifest += std::string(note) + "\n";
+  manifest += "file,expect,stream_md5,decoded_fap_md5,frames,error,covers\n";
   int failures = 0;
   for (const fba::conformance::Vector& v : fba::conformance::BuildVectors()) {
     if (v.bytes.empty()) {
