@@ -65,6 +65,18 @@ TrackSummary SummarizeTrack(const FapTrack& track) {
     }
   }
   if (!equal_steps) s.frame_number_step.reset();
+  // Numbers that rise with gaps (a stream's frame slots written with `fba decode --keep-gaps`)
+  // time the frames: the track lasts from its first number to one frame past its last. Numbers
+  // stepping by exactly 1000/fps are a millisecond clock (SEMAINE's messages), one frame a step.
+  bool rising = true;
+  for (size_t i = 1; i < track.frames.size(); ++i) rising &= track.frames[i].frame_number > track.frames[i - 1].frame_number;
+  const bool milliseconds = s.frame_number_step && track.fps > 0 && *s.frame_number_step > 1 &&
+                            static_cast<double>(*s.frame_number_step) == 1000.0 / track.fps;
+  const int64_t span = s.last_frame_number - s.first_frame_number + 1;
+  if (rising && !milliseconds && span > static_cast<int64_t>(s.frames) && track.fps > 0) {
+    s.missing_frames = span - static_cast<int64_t>(s.frames);
+    s.duration_s = static_cast<double>(span) / track.fps;
+  }
   s.distinct_masks = masks.size();
   for (const FapStats& st : stats) {
     if (st.frames > 0) s.active.push_back(st);
@@ -92,7 +104,9 @@ void PrintTrackSummary(std::ostream& out, const FapTrack& track, const TrackSumm
   row("frames", frames);
   char duration[48];
   std::snprintf(duration, sizeof duration, "%.3f s", s.duration_s);
-  row("duration", duration);
+  row("duration", s.missing_frames == 0 ? std::string(duration)
+                                        : std::string(duration) + " (from the frame numbers; " +
+                                              std::to_string(s.missing_frames) + " numbers skipped)");
   row("masks", std::to_string(s.distinct_masks) + " distinct, " + std::to_string(s.mask_changes) +
                    (s.mask_changes == 1 ? " change" : " changes"));
   row("active FAPs", std::to_string(s.active.size()));

@@ -22,7 +22,8 @@ struct FapStats {
 struct TrackSummary {
   size_t frames = 0;
   double fps = 0;
-  double duration_s = 0;
+  double duration_s = 0;                     // from the frame numbers when they have gaps (SummarizeTrack)
+  int64_t missing_frames = 0;                // frame numbers the gaps leave out
   int64_t first_frame_number = 0;
   int64_t last_frame_number = 0;
   std::optional<int64_t> frame_number_step;  // set when every step between frame numbers is equal
