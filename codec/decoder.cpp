@@ -403,7 +403,9 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
 }
 
 void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
-  const int64_t index = next_frame_index_ + h.temporal.frames_to_skip;
+  // D applies a plane's number_of_frames_to_skip after the plane: the frames it skips follow
+  // the plane that carries the count (codec/README.md, "Bitstream facts", 4).
+  const int64_t index = next_frame_index_;
   if (h.is_intra && h.temporal.has_frame_rate) {
     const double rate = FrameRateOf(h.temporal);
     if (rate > 0) {
@@ -426,7 +428,7 @@ void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
   info.frames_skipped = h.temporal.frames_to_skip;
   info.frame_rate = fps_;
   info.time_seconds = anchor_time_ + static_cast<double>(index - anchor_index_) / fps_;
-  next_frame_index_ = index + 1;
+  next_frame_index_ = index + 1 + h.temporal.frames_to_skip;
 }
 
 void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) {

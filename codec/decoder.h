@@ -50,7 +50,7 @@ inline constexpr double kDefaultStreamFrameRate = 30.0;
 
 struct PlaneInfo {
   int64_t plane = 0;          // 0-based plane number
-  int64_t frame_index = 0;    // frame slot, counting skipped frames
+  int64_t frame_index = 0;    // frame slot, counting skipped frames (the plane's skips follow it)
   double time_seconds = 0;    // from the frame rate, skips and time codes
   bool intra = false;
   bool start_code = false;    // preceded by a plane start code
@@ -58,7 +58,7 @@ struct PlaneInfo {
   uint64_t bits = 0;
   int fap_quant = 0;
   int active_faps = 0;        // coded FAPs, high-level ones included
-  int64_t frames_skipped = 0;
+  int64_t frames_skipped = 0;  // frame slots skipped after this plane (number_of_frames_to_skip)
   double frame_rate = 0;      // in effect for this plane
   bool defaults_reloaded = false;  // D reloaded its default ranges here (§5.4)
   TemporalHeader temporal;

@@ -395,7 +395,7 @@ Status Encoder::EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, 
   h.object_mask = kObjectMaskFaps;
   h.temporal.skip_frames = f.extras.frames_to_skip > 0 || empty_skip;
   h.temporal.frames_to_skip = f.extras.frames_to_skip;
-  const int64_t frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  const int64_t frame_index = next_frame_index_;
   if (intra) {
     // Random-access points (plane start codes) and the first plane carry the frame rate; an
     // intra plane forced mid-stream (mask change, range) keeps the rate D already has.
@@ -464,13 +464,13 @@ void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends,
   for (const SegmentEnd& e : ends) open_checks_.push_back({body + e.bit, e.trailing_zeros});
   EncodedPlane info;
   info.frame = f.number;
-  info.frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  info.frame_index = next_frame_index_;
   info.intra = intra;
   info.start_code = start_code;
   info.bit_offset = at;
   info.bits = out_.position() - at;
   planes_.push_back(info);
-  next_frame_index_ = info.frame_index + 1;
+  next_frame_index_ = info.frame_index + 1 + f.extras.frames_to_skip;
   last_plane_start_ = at;
   last_plane_had_start_code_ = start_code;
   first_plane_ = false;

@@ -57,7 +57,9 @@ struct EncoderOptions {
 
 // Per-frame extras of the frame-at-a-time API.
 struct FrameExtras {
-  int64_t frames_to_skip = 0;  // frames skipped before this one (skip_frames, §1.2)
+  // Frame slots skipped after this frame (skip_frames, §1.2; D's semantics: the frames a
+  // plane's count skips follow that plane). A decoder holds this frame's values through them.
+  int64_t frames_to_skip = 0;
   bool force_intra = false;
 };
 

@@ -127,6 +127,36 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
   }
 }
 
+// D applies a plane's number_of_frames_to_skip after that plane (issue 18): the vector skips
+// 1, 14, 15, 40 and 3 frames after planes 2, 5, 9, 12 and 20. Slots worked out by hand from
+// that rule; the decoded track fills the skipped slots with the held values.
+TEST(Conformance, SkipFramesVectorDecodesToDsFrameSlots) {
+  const std::string stream = ReadVector("skip_frames.fba");
+  const DecodeResult r = DecodeStream(stream);
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  ASSERT_EQ(r.frames.size(), 30u);
+  std::vector<int64_t> want;
+  for (int64_t p = 0; p <= 2; ++p) want.push_back(p);    // 0 1 2, then 1 skipped
+  for (int64_t p = 3; p <= 5; ++p) want.push_back(p + 1);  // 4 5 6, then 14 skipped
+  for (int64_t p = 6; p <= 9; ++p) want.push_back(p + 15);   // 21..24, then 15
+  for (int64_t p = 10; p <= 12; ++p) want.push_back(p + 30);  // 40..42, then 40
+  for (int64_t p = 13; p <= 20; ++p) want.push_back(p + 70);  // 83..90, then 3
+  for (int64_t p = 21; p <= 29; ++p) want.push_back(p + 73);  // 94..102
+  for (size_t i = 0; i < 30; ++i) EXPECT_EQ(r.frames[i].plane.frame_index, want[i]) << "plane " << i;
+  EXPECT_EQ(r.frames[2].plane.frames_skipped, 1);
+  ASSERT_EQ(r.track.frames.size(), 103u);
+  for (size_t i = 0; i < 30; ++i) {
+    const FapFrame& plane = r.track.frames[static_cast<size_t>(want[i])];
+    EXPECT_EQ(plane.values, r.frames[i].frame.values) << "plane " << i;
+    // The slots its skips cover hold its values.
+    const int64_t next = i + 1 < 30 ? want[i + 1] : 103;
+    for (int64_t slot = want[i] + 1; slot < next; ++slot) {
+      EXPECT_EQ(r.track.frames[static_cast<size_t>(slot)].values, plane.values) << "slot " << slot;
+      EXPECT_EQ(r.track.frames[static_cast<size_t>(slot)].frame_number, slot);
+    }
+  }
+}
+
 // §5.4 checked against values worked out by hand (see DefaultReloadStream).
 TEST(Conformance, DefaultRangeReloadRule) {
   const DecodeResult r = DecodeStream(ReadVector("default_range_reload.fba"));

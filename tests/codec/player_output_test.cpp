@@ -264,7 +264,8 @@ TEST(PlayerOutput, KeepGapsWritesTheStreamsNumbering) {
   ASSERT_EQ(filled.exit_code, 0) << filled.err;
   auto full = ReadFapFile(tmp.file("f.fap"));
   ASSERT_TRUE(full.ok());
-  EXPECT_EQ(full->track.frames.size(), static_cast<size_t>(d.frames.back().plane.frame_index + 1));
+  EXPECT_EQ(full->track.frames.size(),
+            static_cast<size_t>(d.frames.back().plane.frame_index + 1 + d.frames.back().plane.frames_skipped));
 }
 
 TEST(PlayerOutput, CodedMaskOnlyWritesEachPlanesMask) {
@@ -292,7 +293,7 @@ TEST(PlayerOutput, InfoTimesAGappedFileByItsFrameNumbers) {
   ASSERT_EQ(RunCli("decode " + Q(v) + " -o " + Q(tmp.file("g.fap")) + " --keep-gaps").exit_code, 0);
   ASSERT_EQ(RunCli("decode " + Q(v) + " -o " + Q(tmp.file("f.fap"))).exit_code, 0);
   const DecodeResult d = DecodeStream(ReadText(v), {.output = {.fill_skipped = false}});
-  const int64_t slots = d.frames.back().plane.frame_index + 1;
+  const int64_t slots = d.frames.back().plane.frame_index + 1 + d.frames.back().plane.frames_skipped;
   char want[64];
   std::snprintf(want, sizeof want, "duration    %.3f s", static_cast<double>(slots) / 25.0);
   const auto gapped = RunCli("info " + Q(tmp.file("g.fap")));

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <utility>
 #include <random>
 #include <string>
 #include <vector>
@@ -118,7 +120,8 @@ TEST(HostileStream, LargestSkipsKeepFrameIndexAndTimeExact) {
   ASSERT_TRUE(r.error.ok()) << r.error.message();
   ASSERT_EQ(r.frames.size(), 6u);
   constexpr int64_t kMax = kMaxFramesToSkip;
-  const int64_t expected_index[] = {0, 1 + kMax, 2 + kMax, 3 + kMax + 1000, 4 + 2 * kMax + 1000, 5 + 2 * kMax + 1000};
+  // The skips of frames 1, 3 and 4 follow them (D's semantics).
+  const int64_t expected_index[] = {0, 1, 2 + kMax, 3 + kMax, 4 + kMax + 1000, 5 + 2 * kMax + 1000};
   for (size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(r.frames[i].plane.frame_index, expected_index[i]) << i;
     EXPECT_EQ(r.frames[i].frame.frame_number, expected_index[i]) << i;

@@ -170,10 +170,18 @@ TEST(RoundTrip, FrameRateTimeCodeAndSkips) {
   ASSERT_TRUE(dec.error.ok()) << dec.error.message();
   ASSERT_EQ(dec.frames.size(), 40u);
   EXPECT_NEAR(dec.track.fps, 30000.0 / 1001.0, 1e-9);
-  EXPECT_EQ(dec.frames[2].plane.frame_index, 2);
-  EXPECT_EQ(dec.frames[3].plane.frame_index, 5);
+  // D's semantics: a plane's skips follow it.
+  EXPECT_EQ(dec.frames[3].plane.frame_index, 3);
   EXPECT_EQ(dec.frames[3].plane.frames_skipped, 2);
-  EXPECT_EQ(dec.frames[20].plane.frame_index, 20 + 2 + 40);
+  EXPECT_EQ(dec.frames[4].plane.frame_index, 6);
+  EXPECT_EQ(dec.frames[20].plane.frame_index, 20 + 2);
+  EXPECT_EQ(dec.frames[21].plane.frame_index, 21 + 2 + 40);
+  // The decoded track: every slot, the skipped ones holding the frame before them.
+  ASSERT_EQ(dec.track.frames.size(), 40u + 2 + 40);
+  for (const size_t slot : {3, 4, 5}) EXPECT_EQ(dec.track.frames[slot].values, dec.frames[3].frame.values) << slot;
+  EXPECT_EQ(dec.track.frames[6].values, dec.frames[4].frame.values);
+  for (size_t slot = 22; slot <= 62; ++slot) EXPECT_EQ(dec.track.frames[slot].values, dec.frames[20].frame.values) << slot;
+  for (size_t slot = 0; slot < dec.track.frames.size(); ++slot) EXPECT_EQ(dec.track.frames[slot].frame_number, static_cast<int64_t>(slot));
   EXPECT_NEAR(dec.frames[0].plane.time_seconds, 3723.0, 1e-9);
   EXPECT_NEAR(dec.frames[25].plane.time_seconds, 3723.0 + (25 + 42) * 1001.0 / 30000.0, 1e-9);
   EXPECT_TRUE(dec.frames[0].plane.temporal.has_time_code);

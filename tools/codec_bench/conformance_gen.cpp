@@ -37,6 +37,8 @@ constexpr const char* kManifestNotes[] = {
     "# blank (Greta's network reader needs it); a FAP stays in the mask with the decoder's held value once the stream",
     "# has given it one (Xface and Greta zero masked-out FAPs; this changes the values of mask_change);",
     "# frames the stream skips are written, repeating the held values, so frame numbers have no gaps (skip_frames).",
+    "# skip_frames.fba: its decoded md5 changed again with issue 18 (its stream did not): a plane's",
+    "# number_of_frames_to_skip now skips the frames after that plane, as the reference decoder D does.",
 };
 
 }  // namespace
