@@ -37,9 +37,10 @@ std::optional<std::string> SelectOutOfRange(const CodingState& st) {
   return std::nullopt;
 }
 
-// Blend and intensities are output within 0..63. The reconstruction itself may lie just
-// beyond (63 at fap_quant 2 is level 32, reconstructed 64) and stays so in the predictor, which
-// must match the encoder's closed loop; a .fap reader refuses anything outside 0..63.
+// Blend and intensities as a .fap file holds them, within 0..63. D's reconstruction may lie
+// beyond (the top level at fap_quant 2 is 32, reconstructed 64; 65 at 5, 66 at 6) and so does
+// DecodedFrame, which is D's output; a .fap reader refuses anything outside 0..63, so the cap
+// applies only where a frame leaves for a .fap file (FrameForOutput, TrackBuilder).
 int OutputWeight(int reconstructed) { return std::clamp(reconstructed, 0, kMaxHighLevelWeight); }
 
 VisemeParams ForFapFile(VisemeParams v) {
@@ -446,11 +447,11 @@ void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) 
     }
   }
   if (st.mask.test(0))
-    held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
-                    OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
+    held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2], st.recon.high[kVisemeBlend],
+                    symbols.flags.viseme_def};
   if (st.mask.test(1))
-    held_expression_ = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
-                        st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
+    held_expression_ = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
+                        st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
                         symbols.flags.init_face, symbols.flags.expression_def};
   FapFrame& frame = out.frame;
   frame.frame_number = out.plane.frame_index;

@@ -65,14 +65,17 @@ struct PlaneInfo {
 };
 
 struct DecodedFrame {
-  FapFrame frame;    // mask = the coded mask; values = D's output (held outside the mask, L/R copies)
+  // D's output: mask = the coded mask; values held outside the mask, L/R copies; viseme_blend
+  // and the expression intensities as D reconstructs them, which can exceed 63 (64 at
+  // fap_quant 2, 65 at 5, 66 at 6) in streams other than ours. FrameForOutput caps them.
+  FapFrame frame;
   FapMask mirrored;  // FAPs outside the mask that received a left/right copy
   PlaneInfo plane;
 };
 
 // One plane's frame with only what the plane itself gives: the coded mask plus the mirrored
 // FAPs, values outside that mask zero (the reference encoder's reconstruction file keeps the
-// coded mask the same way).
+// coded mask the same way); weights capped to 0..63, as a .fap file needs them.
 FapFrame FrameForOutput(const DecodedFrame& decoded);
 
 // Skipped slots are filled only while the track stays within this many frames (11.6 hours at

@@ -140,9 +140,17 @@ Status HighLevelToSymbol(int k, int value, bool intra, int bound, int fap_quant,
     sym = intra ? value : int64_t{value} - prev + (SelectCount(k) - 1);
     next = value;
   } else {
-    const int64_t level = Quantise(intra ? int64_t{value} : int64_t{value} - prev, fap_quant);
+    int64_t level = Quantise(intra ? int64_t{value} : int64_t{value} - prev, fap_quant);
+    auto recon_of = [&](int64_t l) { return (intra ? 0 : int64_t{prev}) + Dequantise(l, fap_quant); };
+    // The top level can reconstruct above 63 (M = (63 + q/2) / q gives 64 at q = 2, 65 at 5, 66
+    // at 6): D outputs that, but no .fap file can hold it. Of the levels whose reconstruction
+    // lies within 0..63, take the one nearest the value, so our streams never need the cap.
+    if (value >= 0 && value <= kMaxHighLevelWeight) {
+      while (recon_of(level) > kMaxHighLevelWeight) --level;
+      while (recon_of(level) < 0) ++level;
+    }
     sym = intra ? level : level + bound;
-    next = (intra ? 0 : prev) + Dequantise(level, fap_quant);
+    next = recon_of(level);
   }
   if (sym < 0 || sym >= alphabet)
     return OutOfRange(std::string(HighLevelName(k)) + " = " + std::to_string(value) + " cannot be coded: " +

@@ -376,41 +376,93 @@ TEST(HostileStream, VisemeNumberDriftingOutOfRangeIsAnError) {
                                    " (plane 1): viseme_select1 = 28 is outside 0..14");
 }
 
-TEST(HostileStream, QuantisedBlendAndIntensitiesAreOutputWithinTheirRange) {
-  // At fap_quant 2, 63 is level 32 and comes back as 64 (at 5: 65). The decoder keeps that in
-  // its predictor (the encoder does) but outputs 63, so the decoded track is a valid .fap.
+// A track whose blend and intensities sit at 0 and 63 and in between.
+FapTrack WeightsTrack() {
   FapTrack t;
   t.fps = 25;
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < 64; ++i) {
     FapFrame f;
     f.frame_number = i;
     f.mask.set(0);
     f.mask.set(1);
     f.set(3, 10 * i);
-    const int w = i % 3 == 0 ? 0 : 63;
+    const int w = i % 3 == 0 ? 0 : i % 3 == 1 ? 63 : i;
     f.viseme = {i % kNumVisemes, 2, w, 0};
     f.expression = {i % kNumExpressions, w, 1, 63 - w, 0, 0};
     t.frames.push_back(f);
   }
-  for (const int q : {2, 5, 9, 31}) {
+  return t;
+}
+
+TEST(HostileStream, OurStreamsNeverReconstructAWeightAbove63) {
+  // With M = (63 + q/2) / q the top level reconstructs to 64 (q = 2, 4, 8, 16), 65 (5, 13) or
+  // 66 (6, 11). The encoder takes the level nearest the value within 0..63 instead, so D's own
+  // output of our streams, DecodedFrame, stays a valid weight.
+  const FapTrack t = WeightsTrack();
+  for (int q = 1; q <= 16; ++q) {
     SCOPED_TRACE(q);
-    auto enc = EncodeTrack(t, {.fap_quant = q, .intra_period = 4});
-    ASSERT_TRUE(enc.ok()) << enc.status().message();
-    const DecodeResult r = DecodeStream(enc->bytes);
-    ASSERT_TRUE(r.error.ok()) << r.error.message();
-    ASSERT_EQ(r.track.frames.size(), t.frames.size());
-    for (size_t i = 0; i < t.frames.size(); ++i) {
-      const FapFrame& f = r.track.frames[i];
-      for (const int w : {f.viseme.blend, f.expression.intensity1, f.expression.intensity2}) {
-        EXPECT_GE(w, 0) << i;
-        EXPECT_LE(w, kMaxHighLevelWeight) << i;
+    for (const int period : {1, 4, 1000}) {
+      auto enc = EncodeTrack(t, {.fap_quant = q, .intra_period = period});
+      ASSERT_TRUE(enc.ok()) << enc.status().message();
+      const DecodeResult r = DecodeStream(enc->bytes);
+      ASSERT_TRUE(r.error.ok()) << r.error.message();
+      ASSERT_EQ(r.frames.size(), t.frames.size());
+      for (size_t i = 0; i < t.frames.size(); ++i) {
+        const FapFrame& d = r.frames[i].frame;
+        const FapFrame& in = t.frames[i];
+        const std::pair<int, int> weights[] = {{d.viseme.blend, in.viseme.blend},
+                                               {d.expression.intensity1, in.expression.intensity1},
+                                               {d.expression.intensity2, in.expression.intensity2}};
+        for (const auto& [got, want] : weights) {
+          ASSERT_GE(got, 0) << i;
+          ASSERT_LE(got, kMaxHighLevelWeight) << i;
+          // Within one step of the value, and within half a step wherever the top level fits.
+          ASSERT_LE(std::abs(got - want), q) << i;
+          if (want - q / 2 >= 0 && want + q / 2 <= kMaxHighLevelWeight) {
+            ASSERT_LE(std::abs(got - want), q / 2) << i;
+          }
+        }
+        ASSERT_EQ(d.viseme.select1, in.viseme.select1) << i;
+        ASSERT_EQ(d.expression.select1, in.expression.select1) << i;
       }
-      EXPECT_EQ(f.viseme.select1, t.frames[i].viseme.select1) << i;
-      EXPECT_EQ(f.expression.select1, t.frames[i].expression.select1) << i;
+      for (size_t i = 0; i < r.frames.size(); ++i) {
+        ASSERT_EQ(r.track.frames[i].viseme, r.frames[i].frame.viseme) << i;  // nothing left to cap
+        ASSERT_EQ(r.track.frames[i].expression, r.frames[i].frame.expression) << i;
+      }
     }
-    if (q != 31) {
-      EXPECT_EQ(r.track.frames[1].viseme.blend, 63);  // 64 or 65 before the clamp (31: 62)
-    }
+  }
+  // At q = 2 the value 63 codes as 62, the nearest reconstruction that a .fap file can hold.
+  auto enc = EncodeTrack(t, {.fap_quant = 2, .intra_period = 1});
+  ASSERT_TRUE(enc.ok());
+  EXPECT_EQ(DecodeStream(enc->bytes).frames[1].frame.viseme.blend, 62);
+}
+
+TEST(HostileStream, DecodedFrameKeepsDsWeightsAndTheFapOutputCapsThem) {
+  // Another encoder's intra plane at fap_quant q with every weight at its top level M: D
+  // reconstructs M * q, which DecodedFrame keeps; the .fap track caps it at 63.
+  for (const auto& [q, top] : {std::pair{2, 64}, {4, 64}, {5, 65}, {6, 66}, {8, 64}, {11, 66}, {13, 65}, {16, 64}}) {
+    SCOPED_TRACE(q);
+    const int m = HighLevelBound(q);
+    ASSERT_EQ(m * q, top);
+    conformance::RawStream s;
+    s.Header(conformance::IntraHeader(q, testing::MaskOf({1, 2})));
+    AcModel select = conformance::Uniform(kNumVisemes), weight = conformance::Uniform(m + 1);
+    s.Segment({{&select, 3}, {&select, 4}, {&weight, m}});
+    s.bits().PutBits(0, 1);  // viseme_def
+    AcModel expression = conformance::Uniform(kNumExpressions);
+    s.Segment({{&expression, 1}, {&weight, m}, {&expression, 2}, {&weight, m}});
+    s.bits().PutBits(0, 2);  // init_face, expression_def
+    s.Segment({});
+    const DecodeResult r = DecodeStream(s.Finish(), Named("top.fba"));
+    ASSERT_TRUE(r.error.ok()) << r.error.message();
+    ASSERT_EQ(r.frames.size(), 1u);
+    EXPECT_EQ(r.frames[0].frame.viseme.blend, top);
+    EXPECT_EQ(r.frames[0].frame.expression.intensity1, top);
+    EXPECT_EQ(r.frames[0].frame.expression.intensity2, top);
+    const FapFrame out = FrameForOutput(r.frames[0]);
+    EXPECT_EQ(out.viseme.blend, kMaxHighLevelWeight);
+    EXPECT_EQ(out.expression.intensity1, kMaxHighLevelWeight);
+    EXPECT_EQ(r.track.frames[0].expression.intensity2, kMaxHighLevelWeight);
     auto reread = ReadFapText(WriteFapText(r.track));
     EXPECT_TRUE(reread.ok()) << reread.status().message();
   }

@@ -69,10 +69,12 @@ TEST(RoundTrip, HighLevelFaps) {
       EXPECT_EQ(a.expression.select2, b.expression.select2);
       EXPECT_EQ(a.expression.init_face, b.expression.init_face);
       EXPECT_EQ(a.expression.def, b.expression.def);
-      const int bound = q / 2;
-      EXPECT_LE(std::abs(a.viseme.blend - b.viseme.blend), bound) << "q " << q << " frame " << i;
-      EXPECT_LE(std::abs(a.expression.intensity1 - b.expression.intensity1), bound);
-      EXPECT_LE(std::abs(a.expression.intensity2 - b.expression.intensity2), bound);
+      // Half a step, or a whole one where the nearest level would reconstruct above 63 (the
+      // encoder then takes the one below it).
+      auto bound = [q](int value) { return value + q / 2 > kMaxHighLevelWeight ? q : q / 2; };
+      EXPECT_LE(std::abs(a.viseme.blend - b.viseme.blend), bound(a.viseme.blend)) << "q " << q << " frame " << i;
+      EXPECT_LE(std::abs(a.expression.intensity1 - b.expression.intensity1), bound(a.expression.intensity1));
+      EXPECT_LE(std::abs(a.expression.intensity2 - b.expression.intensity2), bound(a.expression.intensity2));
     }
   }
 }
