@@ -5,8 +5,10 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <utility>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fba {
@@ -54,22 +56,113 @@ Result<std::string> ReadWholeFile(const std::string& path, uint64_t max_bytes) {
   return out;
 }
 
-Status WriteFileAtomic(const std::string& path, std::string_view bytes) {
-  if (path == "-") return WriteAllToFd(STDOUT_FILENO, bytes, "<stdout>");
+Result<OutputTarget> PlanOutput(const std::string& path) {
+  if (path.empty()) return InvalidArgument("output path is empty");
+  OutputTarget t;
+  t.path = path;
+  struct stat st {};
+  const bool exists = ::lstat(path.c_str(), &st) == 0;
+  if (exists && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) return IoError(path + ": is a folder, expected a file to write");
+    // A FIFO, a device, a socket or a symlink: written in place, so it stays what it is.
+    t.write_path = path;
+    struct stat target {};
+    t.regular = ::stat(path.c_str(), &target) != 0 || S_ISREG(target.st_mode);  // a dangling link makes a file
+    return t;
+  }
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   std::random_device rd;
-  const std::string tmp =
-      (dir / ("." + target.filename().string() + ".tmp" + std::to_string(rd()))).string();
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) return IoError(path + ": cannot create output: " + ErrnoText());
-  Status st = WriteAllToFd(fd, bytes, path);
-  if (::close(fd) != 0 && st.ok()) st = IoError(path + ": close failed: " + ErrnoText());
-  if (st.ok() && std::rename(tmp.c_str(), path.c_str()) != 0)
-    st = IoError(path + ": cannot rename temporary file into place: " + ErrnoText());
-  if (!st.ok()) std::remove(tmp.c_str());
+  t.write_path = (dir / ("." + p.filename().string() + ".tmp" + std::to_string(rd()) + std::to_string(rd()))).string();
+  t.replace = true;
+  t.regular = true;
+  if (exists) t.keep_mode = static_cast<int>(st.st_mode & 07777);
+  return t;
+}
+
+Status FinishOutput(const OutputTarget& target) {
+  if (!target.replace) return Status::Ok();
+  if (target.keep_mode >= 0) (void)::chmod(target.write_path.c_str(), static_cast<mode_t>(target.keep_mode));
+  if (std::rename(target.write_path.c_str(), target.path.c_str()) != 0) {
+    const std::string err = ErrnoText();
+    std::remove(target.write_path.c_str());
+    return IoError(target.path + ": cannot rename temporary file into place: " + err);
+  }
+  return Status::Ok();
+}
+
+void AbandonOutput(const OutputTarget& target) {
+  if (target.replace) std::remove(target.write_path.c_str());
+}
+
+Result<OutputFile> OutputFile::Open(const std::string& path) {
+  OutputFile out;
+  if (path == "-") {
+    out.target_.path = "-";
+    out.target_.write_path = "<stdout>";
+    out.fd_ = STDOUT_FILENO;
+    return out;
+  }
+  FBA_ASSIGN_OR_RETURN(out.target_, PlanOutput(path));
+  const int flags = O_WRONLY | O_CLOEXEC | O_CREAT | (out.target_.replace ? O_EXCL : O_TRUNC);
+  out.fd_ = ::open(out.target_.write_path.c_str(), flags, 0666);
+  if (out.fd_ < 0) return IoError(path + ": cannot " + (out.target_.replace ? "create" : "open") + " output: " + ErrnoText());
+  out.owns_fd_ = true;
+  return out;
+}
+
+OutputFile::OutputFile(OutputFile&& other) noexcept
+    : target_(std::move(other.target_)), fd_(std::exchange(other.fd_, -1)), owns_fd_(std::exchange(other.owns_fd_, false)) {
+  other.target_.replace = false;
+}
+
+OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
+  if (this != &other) {
+    Close();
+    if (target_.replace) AbandonOutput(target_);
+    target_ = std::move(other.target_);
+    other.target_.replace = false;
+    fd_ = std::exchange(other.fd_, -1);
+    owns_fd_ = std::exchange(other.owns_fd_, false);
+  }
+  return *this;
+}
+
+OutputFile::~OutputFile() {
+  Close();
+  AbandonOutput(target_);  // committed outputs have replace cleared
+}
+
+void OutputFile::Close() {
+  if (fd_ >= 0 && owns_fd_) ::close(fd_);
+  fd_ = -1;
+  owns_fd_ = false;
+}
+
+Status OutputFile::Write(std::string_view bytes) {
+  if (fd_ < 0) return InvalidArgument(target_.path + ": output already closed");
+  return WriteAllToFd(fd_, bytes, target_.path == "-" ? "<stdout>" : target_.path);
+}
+
+Status OutputFile::Commit() {
+  if (fd_ < 0) return InvalidArgument(target_.path + ": output already closed");
+  if (owns_fd_) {
+    const int rc = ::close(fd_);
+    fd_ = -1;
+    owns_fd_ = false;
+    if (rc != 0) return IoError(target_.path + ": close failed: " + ErrnoText());
+  }
+  fd_ = -1;
+  const Status st = FinishOutput(target_);
+  target_.replace = false;  // renamed, or removed by FinishOutput on failure
   return st;
+}
+
+Status WriteFileAtomic(const std::string& path, std::string_view bytes) {
+  FBA_ASSIGN_OR_RETURN(OutputFile out, OutputFile::Open(path));
+  FBA_RETURN_IF_ERROR(out.Write(bytes));
+  return out.Commit();
 }
 
 }  // namespace fba

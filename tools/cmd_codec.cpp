@@ -5,7 +5,8 @@
 //   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy] [--keep-gaps] [--coded-mask-only] [--fps F]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
-// decodes frame by frame as the bytes arrive (a pipe works). Files are written atomically.
+// decodes frame by frame as the bytes arrive (a pipe works). Outputs follow fba/file_io.h:
+// regular files are replaced atomically, FIFOs, devices and symlinks are written in place.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -15,7 +16,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -27,56 +27,6 @@
 
 namespace fba::cli {
 namespace {
-
-// Output written as it is produced: to a temporary file beside the target, renamed over it
-// by Commit(); removed if the command fails first. "-" writes standard output directly.
-class StreamedOutput {
- public:
-  explicit StreamedOutput(const std::string& path) : path_(path) {
-    if (path == "-") {
-      file_ = stdout;
-      return;
-    }
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    temp_ = (dir / ("." + target.filename().string() + ".tmp" + std::to_string(std::random_device{}()))).string();
-    file_ = std::fopen(temp_.c_str(), "wbx");
-    if (!file_) throw CliError(path + ": cannot create output: " + std::strerror(errno));
-  }
-  ~StreamedOutput() {
-    if (file_ && file_ != stdout) {
-      std::fclose(file_);
-      std::remove(temp_.c_str());
-    }
-  }
-  StreamedOutput(const StreamedOutput&) = delete;
-  StreamedOutput& operator=(const StreamedOutput&) = delete;
-
-  void Write(const void* data, size_t size) {
-    if (size > 0 && std::fwrite(data, 1, size, file_) != size)
-      throw CliError(path_ + ": write failed: " + std::strerror(errno));
-  }
-  void Commit() {
-    if (std::fflush(file_) != 0) throw CliError(path_ + ": write failed: " + std::strerror(errno));
-    if (file_ == stdout) return;
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
-    if (rc != 0) {
-      std::remove(temp_.c_str());
-      throw CliError(path_ + ": close failed");
-    }
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-      std::remove(temp_.c_str());
-      throw CliError(path_ + ": cannot rename temporary file into place: " + std::strerror(errno));
-    }
-  }
-
- private:
-  std::string path_;
-  std::string temp_;
-  FILE* file_ = nullptr;
-};
 
 void PrintWarnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
@@ -114,16 +64,20 @@ void RunEncode(const EncodeArgs& a) {
   opt.ranges = kRanges.at(a.ranges);
 
   auto encoder = ValueOrThrow(codec::Encoder::Create(opt));
-  StreamedOutput out(a.output);
+  // Written as it is produced (a pipe or FIFO reader sees the stream grow); a regular file
+  // appears only when complete.
+  OutputFile out = ValueOrThrow(OutputFile::Open(a.output));
+  auto take = [&] {
+    const std::vector<uint8_t> bytes = encoder.TakeBytes();
+    ThrowIfError(out.Write(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())));
+  };
   for (const FapFrame& frame : read.track.frames) {
     ThrowIfError(encoder.AddFrame(frame));
-    const std::vector<uint8_t> bytes = encoder.TakeBytes();
-    out.Write(bytes.data(), bytes.size());
+    take();
   }
   ThrowIfError(encoder.Finish());
-  const std::vector<uint8_t> bytes = encoder.TakeBytes();
-  out.Write(bytes.data(), bytes.size());
-  out.Commit();
+  take();
+  ThrowIfError(out.Commit());
   PrintWarnings(encoder.warnings());
 }
 

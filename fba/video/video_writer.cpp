@@ -14,7 +14,8 @@ extern "C" {
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <random>
+#include <optional>
+#include <string>
 
 #include "fba/file_io.h"
 #include "fba/video/png.h"
@@ -28,23 +29,6 @@ std::string AvError(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, buf, sizeof buf);
   return buf;
-}
-
-// A temporary name beside the target, so the final rename stays on one file system.
-std::string TempPathFor(const std::string& path) {
-  std::random_device rd;
-  const fs::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(rd() % 1000000))).string();
-}
-
-Status MoveIntoPlace(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return IoError(path + ": cannot move the finished video into place");
-  }
-  return Status::Ok();
 }
 
 // RGB24 -> yuv420p (BT.601, limited range) with swscale, shared by MP4 and Y4M.
@@ -86,10 +70,7 @@ class Mp4Writer final : public VideoWriter {
       avformat_free_context(format_);
     }
     av_packet_free(&packet_);
-    if (!closed_ && !tmp_.empty()) {
-      std::error_code ec;
-      fs::remove(tmp_, ec);
-    }
+    if (!closed_) AbandonOutput(target_);
   }
 
   Status Init(const std::string& path, int w, int h, Rational rate, const VideoOptions& options) {
@@ -98,12 +79,13 @@ class Mp4Writer final : public VideoWriter {
     height_ = h;
     if (w % 2 || h % 2) return InvalidArgument(path + ": MP4 (yuv420p) needs an even width and height, got " +
                                                std::to_string(w) + "x" + std::to_string(h));
-    tmp_ = TempPathFor(path);
+    FBA_ASSIGN_OR_RETURN(target_, PlanOutput(path));
+    const std::string& out_path = target_.write_path;
     const AVCodec* codec = options.force_mpeg4 ? nullptr : avcodec_find_encoder_by_name("libx264");
     if (!codec) codec = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
     if (!codec) return Unsupported(path + ": FFmpeg has neither libx264 nor an MPEG-4 Part 2 encoder");
     encoder_ = codec->name;
-    if (avformat_alloc_output_context2(&format_, nullptr, "mp4", tmp_.c_str()) < 0 || !format_)
+    if (avformat_alloc_output_context2(&format_, nullptr, "mp4", out_path.c_str()) < 0 || !format_)
       return Unsupported(path + ": FFmpeg has no MP4 muxer");
     stream_ = avformat_new_stream(format_, nullptr);
     codec_ = avcodec_alloc_context3(codec);
@@ -133,10 +115,12 @@ class Mp4Writer final : public VideoWriter {
     if (avcodec_parameters_from_context(stream_->codecpar, codec_) < 0) return IoError("cannot set stream parameters");
     stream_->time_base = codec_->time_base;
     stream_->avg_frame_rate = codec_->framerate;
-    if ((err = avio_open(&format_->pb, tmp_.c_str(), AVIO_FLAG_WRITE)) < 0)
+    if ((err = avio_open(&format_->pb, out_path.c_str(), AVIO_FLAG_WRITE)) < 0)
       return IoError(path + ": cannot create the file: " + AvError(err));
     AVDictionary* mux = nullptr;
-    av_dict_set(&mux, "movflags", "+faststart", 0);  // index first: players can start at once
+    // Into a file: the index first, so players can start at once (a second pass rewrites the
+    // file). Into a FIFO or a device, which cannot seek: fragmented MP4, playable as it streams.
+    av_dict_set(&mux, "movflags", target_.regular ? "+faststart" : "frag_keyframe+empty_moov+default_base_moof", 0);
     err = avformat_write_header(format_, &mux);
     av_dict_free(&mux);
     if (err < 0) return IoError(path + ": cannot write the MP4 header: " + AvError(err));
@@ -159,7 +143,7 @@ class Mp4Writer final : public VideoWriter {
     if (err < 0) return IoError(path_ + ": cannot finish the MP4: " + AvError(err));
     avio_closep(&format_->pb);
     closed_ = true;
-    return MoveIntoPlace(tmp_, path_);
+    return FinishOutput(target_);
   }
 
  private:
@@ -181,61 +165,51 @@ class Mp4Writer final : public VideoWriter {
   AVCodecContext* codec_ = nullptr;
   AVPacket* packet_ = nullptr;
   YuvConverter yuv_;
-  std::string tmp_;
+  OutputTarget target_;
   bool closed_ = false;
 };
 
 // YUV4MPEG2: a text header, then "FRAME\n" and the three planes per frame.
 class Y4mWriter final : public VideoWriter {
  public:
-  ~Y4mWriter() override {
-    if (file_) std::fclose(file_);
-    if (!closed_ && !tmp_.empty()) {
-      std::error_code ec;
-      fs::remove(tmp_, ec);
-    }
-  }
   Status Init(const std::string& path, int w, int h, Rational rate) {
     path_ = path;
     width_ = w;
     height_ = h;
     encoder_ = "y4m";
     if (w % 2 || h % 2) return InvalidArgument(path + ": Y4M 4:2:0 needs an even width and height");
-    tmp_ = TempPathFor(path);
-    file_ = std::fopen(tmp_.c_str(), "wb");
-    if (!file_) return IoError(path + ": cannot create the file");
-    std::fprintf(file_, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg XCOLORRANGE=LIMITED\n", w, h, rate.num, rate.den);
+    FBA_ASSIGN_OR_RETURN(file_, OutputFile::Open(path));
+    char header[128];
+    std::snprintf(header, sizeof header, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg XCOLORRANGE=LIMITED\n", w, h,
+                  rate.num, rate.den);
+    FBA_RETURN_IF_ERROR(file_->Write(header));
     return yuv_.Init(w, h);
   }
   Status Write(const render::Image& frame) override {
     FBA_RETURN_IF_ERROR(CheckFrame(frame));
     FBA_ASSIGN_OR_RETURN(AVFrame * yuv, yuv_.Convert(frame));
-    std::fputs("FRAME\n", file_);
+    // One write per frame: a FIFO reader gets whole frames.
+    std::string out = "FRAME\n";
     for (int plane = 0; plane < 3; ++plane) {
       const int pw = plane == 0 ? width_ : width_ / 2, ph = plane == 0 ? height_ : height_ / 2;
       for (int y = 0; y < ph; ++y)
-        if (std::fwrite(yuv->data[plane] + static_cast<ptrdiff_t>(y) * yuv->linesize[plane], 1, static_cast<size_t>(pw), file_) !=
-            static_cast<size_t>(pw))
-          return IoError(path_ + ": write failed");
+        out.append(reinterpret_cast<const char*>(yuv->data[plane] + static_cast<ptrdiff_t>(y) * yuv->linesize[plane]),
+                   static_cast<size_t>(pw));
     }
+    FBA_RETURN_IF_ERROR(file_->Write(out));
     ++frames_;
     return Status::Ok();
   }
   Status Close() override {
-    if (closed_) return Status::Ok();
-    const bool ok = std::fflush(file_) == 0;
-    std::fclose(file_);
-    file_ = nullptr;
-    closed_ = true;
-    if (!ok) return IoError(path_ + ": write failed");
-    return MoveIntoPlace(tmp_, path_);
+    if (!file_) return Status::Ok();
+    const Status st = file_->Commit();
+    file_.reset();
+    return st;
   }
 
  private:
-  FILE* file_ = nullptr;
+  std::optional<OutputFile> file_;  // destroyed without Commit: the temporary file goes
   YuvConverter yuv_;
-  std::string tmp_;
-  bool closed_ = false;
 };
 
 // Numbered PNGs (frame_000000.png, ...), each written atomically.

@@ -1,7 +1,8 @@
 // Writes rendered frames as a video: MP4 (H.264 through libx264 when FFmpeg has it, else
 // MPEG-4 Part 2; yuv420p), Y4M (raw yuv420p), or a folder of numbered PNG frames. The output is
-// chosen by the path. Files are written under a temporary name and renamed on Close(), so a
-// failure never leaves a half-written video.
+// chosen by the path. A regular file is written under a temporary name and renamed on Close(),
+// so a failure never leaves a half-written video; a FIFO, a device or a symlink is written in
+// place (fba/file_io.h), an MP4 there as fragmented MP4, which needs no seeking.
 #pragma once
 
 #include <cstdint>
