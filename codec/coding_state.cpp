@@ -72,6 +72,23 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
   return Status::Ok();
 }
 
+bool PredictedFrameIsStatic(const FapFrame& frame, const CodingState& state) {
+  if (state.mask.test(0) && frame.viseme.def) return false;
+  if (state.mask.test(1) && (frame.expression.init_face || frame.expression.def)) return false;
+  for (const uint8_t fap : state.active_low)
+    if (LevelForStep(frame.value(fap), false, state.step[fap], state.recon.low[fap]) != 0) return false;
+  const std::array<int, kNumHighLevel> high = HighLevelValues(frame);
+  Reconstruction trial = state.recon;
+  for (int k = 0; k < kNumHighLevel; ++k) {
+    if (!state.mask.test(k <= kVisemeBlend ? 0 : 1)) continue;
+    int symbol = 0;
+    const Status st = HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, state.ranges.high_level_bound(),
+                                        state.fap_quant, trial, symbol);
+    if (!st.ok() || trial.high[static_cast<size_t>(k)] != state.recon.high[static_cast<size_t>(k)]) return false;
+  }
+  return true;
+}
+
 Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
   const int bound = state.ranges.high_level_bound();
   for (int k = 0; k < kNumHighLevel; ++k) {

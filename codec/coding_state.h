@@ -55,6 +55,10 @@ struct CodingState {
 // prefixes any error ("frame 12: ...").
 Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, PlaneSymbols& symbols,
                       const std::string& frame_label);
+// True when coding `frame` as a P plane would leave the reconstruction as it is (every
+// low-level level and every high-level difference 0) and its def/init_face flags are 0: a
+// decoder that skips the frame (skip_frames) then outputs exactly what coding it would give.
+bool PredictedFrameIsStatic(const FapFrame& frame, const CodingState& state);
 // Values from decoded symbols (decoder), updating the reconstruction: the high-level ones,
 // then the low-level ones. The low-level step is all or nothing: a value that leaves the
 // 32-bit range leaves the reconstruction (which is also the held output) as it was.

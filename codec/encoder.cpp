@@ -88,7 +88,10 @@ Status Encoder::ExtendPlan(bool flush_all) {
   while (plan_.length < pending_.size() && !plan_.closed) {
     PendingFrame& f = pending_[plan_.length];
     const bool choose = choosing_levels() && !replanning_;
-    if (choose) f.frame = f.input;  // a frame planned again (a new period, a guard intra) starts afresh
+    if (choose) {  // a frame planned again (a new period, a guard intra) starts afresh
+      f.frame = f.input;
+      f.pinned_static = false;
+    }
     if (plan_.length == 0) {
       // The error-bounded intra choice looks one frame ahead.
       if (choose && pending_.size() < 2 && !flush_all) return Status::Ok();
@@ -130,8 +133,16 @@ Status Encoder::ExtendPlan(bool flush_all) {
       plan_.closed = true;
       break;
     }
-    if (choose) ChoosePredictedLevels(plan_.length);
-    if (!PredictedFrameFits(f.frame)) {
+    if (choose) {
+      // A frame every coded value of which may stay as it is (level 0 admissible everywhere)
+      // is held: skip_static then skips it, which saves a whole plane.
+      f.pinned_static = hold_frames_ && MayHold(f.input);
+      if (f.pinned_static)
+        HoldFrame(f.frame);
+      else
+        ChoosePredictedLevels(plan_.length);
+    }
+    if (!PredictedFrameFits(f.frame, f.pinned_static)) {
       if (choose) f.frame = f.input;
       plan_.closed = true;
       break;
@@ -154,7 +165,37 @@ FapMask Encoder::CodedMask(const FapFrame& frame) const {
   return mask;
 }
 
-bool Encoder::PredictedFrameFits(const FapFrame& frame) {
+bool Encoder::MayHold(const FapFrame& input) const {
+  const FapMask& mask = plan_.coded_mask;
+  if (mask.test(0) && input.viseme.def) return false;
+  if (mask.test(1) && (input.expression.init_face || input.expression.def)) return false;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+    const int64_t d = int64_t{input.value(fap)} - plan_.recon.low[static_cast<size_t>(fap)];
+    if (d > ErrorBound(fap) || -d > ErrorBound(fap)) return false;
+  }
+  // High-level values are quantised plainly: held only where that gives a zero difference.
+  Reconstruction trial = plan_.recon;
+  const std::array<int, kNumHighLevel> high = HighLevelValues(input);
+  for (int k = 0; k < kNumHighLevel; ++k) {
+    if (!mask.test(k <= kVisemeBlend ? 0 : 1)) continue;
+    int symbol = 0;
+    if (!HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, plan_.limits.high_level_bound(),
+                           options_.fap_quant, trial, symbol)
+             .ok() ||
+        trial.high[static_cast<size_t>(k)] != plan_.recon.high[static_cast<size_t>(k)])
+      return false;
+  }
+  return true;
+}
+
+void Encoder::HoldFrame(FapFrame& frame) const {
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+    if (plan_.coded_mask.test(static_cast<size_t>(fap - 1)))
+      frame.values[static_cast<size_t>(fap - 1)] = plan_.recon.low[static_cast<size_t>(fap)];
+}
+
+bool Encoder::PredictedFrameFits(const FapFrame& frame, bool held) {
   const int q = options_.fap_quant;
   Reconstruction trial = plan_.recon;
   std::array<int64_t, kNumFaps + 1> levels{};
@@ -182,7 +223,8 @@ bool Encoder::PredictedFrameFits(const FapFrame& frame) {
     if (!coded(fap)) continue;
     plan_.pred_min[static_cast<size_t>(fap)] = std::min(plan_.pred_min[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
     plan_.pred_max[static_cast<size_t>(fap)] = std::max(plan_.pred_max[static_cast<size_t>(fap)], levels[static_cast<size_t>(fap)]);
-    if (choosing_levels()) plan_.level_counts.Count(fap, levels[static_cast<size_t>(fap)]);
+    // A held frame is skipped, so the adaptive models never see its levels.
+    if (choosing_levels() && !held) plan_.level_counts.Count(fap, levels[static_cast<size_t>(fap)]);
   }
   return true;
 }
@@ -249,6 +291,9 @@ void Encoder::KeepCheapestLevelsPerFap() {
       by_rule[n][r] = RuleLevels(kRules[r], inputs, step, ErrorBound(fap), plan_.limits.intra(fap),
                                  plan_.limits.pred(fap));
       if (by_rule[n][r] == greedy[n]) by_rule[n][r].reset();  // nothing to gain
+      // A rule may not move a held frame: it would cost the plane that skipping it saves.
+      for (size_t i = 1; i < length && by_rule[n][r]; ++i)
+        if (pending_[i].pinned_static && (*by_rule[n][r])[i] != 0) by_rule[n][r].reset();
     }
     faps.push_back(fap);
   }
@@ -260,8 +305,14 @@ void Encoder::KeepCheapestLevelsPerFap() {
     ranges.ApplyMinMax(ChooseIntraHeader(plan, mask).minmax, mask, options_.fap_quant);
     return ranges;
   };
-  auto code_length = [](const RangeState& ranges, int fap, const Levels& levels) {
-    return PeriodCodeLength(ranges.intra(fap), levels[0], ranges.pred(fap), std::span(levels).subspan(1));
+  std::vector<size_t> coded_p;  // the P frames that will be coded (held ones are skipped)
+  for (size_t i = 1; i < length; ++i)
+    if (!pending_[i].pinned_static) coded_p.push_back(i);
+  auto code_length = [&coded_p](const RangeState& ranges, int fap, const Levels& levels) {
+    Levels p;
+    p.reserve(coded_p.size());
+    for (const size_t i : coded_p) p.push_back(levels[i]);
+    return PeriodCodeLength(ranges.intra(fap), levels[0], ranges.pred(fap), p);
   };
   const RangeState greedy_ranges = ranges_for(plan_);
   std::array<double, kNumFaps + 1> best_bits{};
@@ -356,45 +407,143 @@ IntraFaceHeader Encoder::ChooseIntraHeader(const PeriodPlan& plan, const FapMask
 // ---------------------------------------------------------------------------------------
 // Writing planes
 
+// With skip_static the period is written the cheapest of several ways, each measured by a dry
+// run of the plane writer from the same state and position: the plan as made, skipping the
+// frames it leaves static; the same plan with every frame coded (so skipping never costs
+// bits); where levels are chosen, the period planned again holding every frame that may keep
+// its values (level 0 admissible everywhere), which the skip then removes; and with
+// --max-error, both plans again as the plain quantiser makes them (so the error-bounded mode,
+// whose freedom the holds spend differently, never costs more than the plain one).
 Status Encoder::EncodePeriod(bool last_of_stream) {
+  if (!options_.skip_static) return WritePeriod(last_of_stream, /*skip=*/false, nullptr);
+  const size_t length = plan_.length;
+  struct Candidate {
+    PeriodPlan plan;
+    std::vector<FapFrame> frames;
+    std::vector<bool> held;
+    bool skip = true;
+    uint64_t bits = UINT64_MAX;
+  };
+  auto snapshot = [&](bool skip) {
+    Candidate c{plan_, {}, {}, skip};
+    for (size_t i = 0; i < length; ++i) {
+      c.frames.push_back(pending_[i].frame);
+      c.held.push_back(pending_[i].pinned_static);
+    }
+    const CodingState saved = state_;
+    uint64_t bits = 0;
+    if (WritePeriod(last_of_stream, skip, &bits).ok()) c.bits = bits;
+    state_ = saved;
+    return c;
+  };
+  auto install = [&](const Candidate& c) {
+    plan_ = c.plan;
+    for (size_t i = 0; i < length; ++i) {
+      pending_[i].frame = c.frames[i];
+      pending_[i].pinned_static = c.held[i];
+    }
+  };
+  std::vector<Candidate> candidates;
+  candidates.push_back(snapshot(true));
+  candidates.push_back(snapshot(false));
+  auto replan = [&](bool hold, bool plain) {
+    const PeriodPlan planned = plan_;
+    plan_ = PeriodPlan{};
+    plan_.max_length = length;
+    hold_frames_ = hold;
+    plain_plan_ = plain;
+    const Status replanned = ExtendPlan(/*flush_all=*/true);
+    // Holding nothing, the plan is the one already measured (its decisions are the same).
+    const bool any_held = std::any_of(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(plan_.length),
+                                      [](const PendingFrame& f) { return f.pinned_static; });
+    if (replanned.ok() && plan_.length == length && (any_held || plain)) {
+      KeepCheapestLevelsPerFap();
+      plan_.closed = planned.closed;
+      if (plan_.length == length) candidates.push_back(snapshot(true));
+    }
+    hold_frames_ = plain_plan_ = false;
+  };
+  if (choosing_levels() && length > 1) {
+    replan(/*hold=*/true, /*plain=*/false);
+    if (options_.max_error > 0) {
+      replan(false, true);
+      replan(true, true);
+    }
+  }
+  const Candidate* best = &candidates[0];
+  for (const Candidate& c : candidates)
+    if (c.bits < best->bits) best = &c;  // ties keep the earlier: the plan as made, skipping
+  install(*best);
+  return WritePeriod(last_of_stream, best->skip, nullptr);
+}
+
+Status Encoder::WritePeriod(bool last_of_stream, bool skip_static, uint64_t* dry_run_bits) {
   const size_t length = plan_.length;
   const IntraFaceHeader face = ChooseIntraHeader(plan_, plan_.coded_mask);
   std::vector<SegmentEnd> ends;
-  for (size_t i = 0; i < length; ++i) {
+  PlaneSymbols symbols;
+  uint64_t position = out_.position();  // where the next plane starts (simulated in a dry run)
+  for (size_t i = 0; i < length;) {
     const PendingFrame& f = pending_[i];
     const bool intra = i == 0;
+    FBA_RETURN_IF_ERROR(PreparePlane(f, intra ? &face : nullptr, symbols));
+    // Frames after it that would leave every coded value as it leaves them are not coded: its
+    // skip_frames skips them (D's semantics, the skipped frames follow the plane) and the
+    // decoder holds its values through them, exactly what coding them would give.
+    int64_t skip = f.extras.frames_to_skip;
+    size_t next = i + 1;
+    while (skip_static && next < length && PredictedFrameIsStatic(pending_[next].frame, state_) &&
+           skip + 1 + pending_[next].extras.frames_to_skip <= kMaxFramesToSkip)
+      skip += 1 + pending_[next++].extras.frames_to_skip;
     // The plane just before a start code (or before the end code) must reach past D's peek
     // window; otherwise D's peek at its start finds that code and skips it.
-    const bool guard = !intra && i + 1 == length && (last_of_stream || options_.plane_start_codes);
+    const bool guard = !intra && next == length && (last_of_stream || options_.plane_start_codes);
     CodingState saved;
     if (guard) saved = state_;
     BitWriter plane;
     ends.clear();
-    FBA_RETURN_IF_ERROR(EncodePlane(f, intra ? &face : nullptr, plane, ends));
-    if (guard && PeekWindow(out_.position()) == PeekWindow(out_.position() + plane.position())) {
+    FBA_RETURN_IF_ERROR(WritePlane(intra ? &face : nullptr, symbols, skip, /*empty_skip=*/false, plane, ends));
+    const bool padded = guard && PeekWindow(position) == PeekWindow(position + plane.position());
+    if (padded) {
       // Such a plane has at most 7 bits, so no skip_frames yet: skip_frames with one chunk of
       // 0 frames (5 bits, no change of timing) carries it past the window (11 bits or more).
       state_ = std::move(saved);
       plane = BitWriter{};
       ends.clear();
-      FBA_RETURN_IF_ERROR(EncodePlane(f, nullptr, plane, ends, /*empty_skip=*/true));
-      ++padded_planes_;
+      FBA_RETURN_IF_ERROR(WritePlane(nullptr, symbols, skip, /*empty_skip=*/true, plane, ends));
     }
-    AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes);
+    if (dry_run_bits) {
+      position += plane.position();
+    } else {
+      padded_planes_ += padded;
+      AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes, skip);
+      skipped_static_ += static_cast<int64_t>(next - i - 1);
+      position = out_.position();
+    }
+    i = next;
+  }
+  if (dry_run_bits) {
+    *dry_run_bits = position - out_.position();
+    return Status::Ok();
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length));
   plan_ = PeriodPlan{};
   return Status::Ok();
 }
 
-Status Encoder::EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
-                            std::vector<SegmentEnd>& ends, bool empty_skip) {
+Status Encoder::PreparePlane(const PendingFrame& f, const IntraFaceHeader* face, PlaneSymbols& symbols) {
+  if (face) state_.ApplyIntraHeader(*face);
+  return FrameToSymbols(f.frame, face != nullptr, state_, symbols, FrameLabel(f));
+}
+
+Status Encoder::WritePlane(const IntraFaceHeader* face, PlaneSymbols& symbols,
+                           int64_t frames_to_skip, bool empty_skip, BitWriter& plane, std::vector<SegmentEnd>& ends) {
   const bool intra = face != nullptr;
   PlaneHeader h;
   h.is_intra = intra;
   h.object_mask = kObjectMaskFaps;
-  h.temporal.skip_frames = f.extras.frames_to_skip > 0 || empty_skip;
-  h.temporal.frames_to_skip = f.extras.frames_to_skip;
+  h.temporal.skip_frames = frames_to_skip > 0 || empty_skip;
+  h.temporal.frames_to_skip = frames_to_skip;
   const int64_t frame_index = next_frame_index_;
   if (intra) {
     // Random-access points (plane start codes) and the first plane carry the frame rate; an
@@ -418,9 +567,6 @@ Status Encoder::EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, 
   }
   WriteVisitor fixed(plane);
   FBA_RETURN_IF_ERROR(VisitPlaneHeader(fixed, h));
-  if (intra) state_.ApplyIntraHeader(h.face);
-  PlaneSymbols symbols;
-  FBA_RETURN_IF_ERROR(FrameToSymbols(f.frame, intra, state_, symbols, FrameLabel(f)));
   AcWriteVisitor coded(plane, &ends);
   return VisitPlaneData(coded, state_.mask, state_.active_low, intra, state_.models, symbols);
 }
@@ -442,7 +588,7 @@ bool Encoder::MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const {
 }
 
 void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
-                          bool want_start_code) {
+                          bool want_start_code, int64_t frames_to_skip) {
   const uint64_t at = out_.position();
   bool start_code = want_start_code;
   if (!start_code && MayPoseAsStartCode(plane, at)) {
@@ -469,8 +615,9 @@ void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends,
   info.start_code = start_code;
   info.bit_offset = at;
   info.bits = out_.position() - at;
+  info.frames_skipped = frames_to_skip;
   planes_.push_back(info);
-  next_frame_index_ = info.frame_index + 1 + f.extras.frames_to_skip;
+  next_frame_index_ = info.frame_index + 1 + frames_to_skip;
   last_plane_start_ = at;
   last_plane_had_start_code_ = start_code;
   first_plane_ = false;

@@ -52,6 +52,12 @@ struct EncoderOptions {
   // model is. Each decoded value stays within max(max_error, floor(QP_i * fap_quant / 2)) of
   // the input. 0 = the plain quantiser. The stream is standard; any decoder reads it.
   int max_error = 0;
+  // A P frame that would leave every coded value as the frame before it left them (every level
+  // 0: values within the quantiser's bound, or --max-error, of the held ones; def/init_face
+  // flags 0) is not coded: the plane before it skips it (skip_frames), and the decoder holds
+  // the same values coding it would give. Costs 4 bits per 15 skipped frames instead of a plane
+  // each. On by default: measured never to cost bits (codec/README.md, "Static frames").
+  bool skip_static = true;
   std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
 };
 
@@ -66,6 +72,7 @@ struct FrameExtras {
 struct EncodedPlane {
   int64_t frame = 0;        // input frame number (0-based count of AddFrame calls)
   int64_t frame_index = 0;  // frame slot including skipped frames
+  int64_t frames_skipped = 0;  // slots skipped after it (FrameExtras and static frames)
   bool intra = false;
   bool start_code = false;
   uint64_t bit_offset = 0;
@@ -96,6 +103,8 @@ class Encoder {
   // Last P planes (before the end code or a start code) given an empty skip_frames field
   // because a plane that short would let D's peek skip it.
   int padded_planes() const { return padded_planes_; }
+  // Frames not coded because skip_static found them static (each one a skipped frame slot).
+  int64_t static_frames_skipped() const { return skipped_static_; }
   const EncoderOptions& options() const { return options_; }
 
  private:
@@ -104,6 +113,7 @@ class Encoder {
     FrameExtras extras;
     int64_t number = 0;
     FapFrame input;  // as given; every planning of the frame starts from it
+    bool pinned_static = false;  // planned to hold every value (skip_static skips it)
   };
   // The open intra period: how many pending frames it holds, whether it is complete, and the
   // level extremes the tight range choice needs (closed-loop, so they match the coding).
@@ -125,21 +135,31 @@ class Encoder {
   // (the step QP_i * fap_quant is even at every even quantiser).
   bool choosing_levels() const { return options_.max_error > 0 || options_.fap_quant > 0; }
   int64_t ErrorBound(int fap) const {
-    return std::max<int64_t>(options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
+    return std::max<int64_t>(plain_plan_ ? 0 : options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
   }
   Status EncodeBuffered(bool flush_all);
   Status ExtendPlan(bool flush_all);
-  bool PredictedFrameFits(const FapFrame& frame);
+  bool PredictedFrameFits(const FapFrame& frame, bool held);
+  // Whether the open period's next P frame may hold every coded value (the level-0 value is
+  // admissible for each; high-level differences 0; no def/init_face flag), and holding it.
+  bool MayHold(const FapFrame& input) const;
+  void HoldFrame(FapFrame& frame) const;
   void ChooseIntraLevels(size_t index);
   void ChoosePredictedLevels(size_t index);
   void KeepCheapestLevelsPerFap();
   FapMask CodedMask(const FapFrame& frame) const;
   Status EncodePeriod(bool last_of_stream);
+  // Writes the planned period (or, with `dry_run_bits`, only counts its bits, leaving the
+  // output as it is; the caller restores the coding state).
+  Status WritePeriod(bool last_of_stream, bool skip_static, uint64_t* dry_run_bits);
   IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;
-  Status EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
-                     std::vector<SegmentEnd>& ends, bool empty_skip = false);
+  // An intra header takes effect and the frame's symbols are computed (the reconstruction
+  // advances); then the plane is written with `frames_to_skip` slots skipped after it.
+  Status PreparePlane(const PendingFrame& f, const IntraFaceHeader* face, PlaneSymbols& symbols);
+  Status WritePlane(const IntraFaceHeader* face, PlaneSymbols& symbols,
+                    int64_t frames_to_skip, bool empty_skip, BitWriter& plane, std::vector<SegmentEnd>& ends);
   void AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
-                   bool want_start_code);
+                   bool want_start_code, int64_t frames_to_skip);
   bool MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const;
   void CheckReadAhead(bool final);
   std::string FrameLabel(const PendingFrame& f) const;
@@ -154,6 +174,8 @@ class Encoder {
   int64_t next_frame_index_ = 0;  // frame slot of the next plane
   bool finished_ = false;
   bool replanning_ = false;  // planning values whose levels are already chosen: keep them
+  bool hold_frames_ = false;  // planning holds every P frame that may keep its values (MayHold)
+  bool plain_plan_ = false;   // planning as with max_error 0 (a candidate of EncodePeriod)
   bool first_plane_ = true;
   uint64_t last_plane_start_ = 32;
   bool last_plane_had_start_code_ = false;
@@ -163,6 +185,7 @@ class Encoder {
   int read_ahead_cases_ = 0;
   int emulation_start_codes_ = 0;
   int padded_planes_ = 0;
+  int64_t skipped_static_ = 0;
 };
 
 struct EncodedStream {

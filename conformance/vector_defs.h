@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codec/arith.h"
@@ -61,6 +62,22 @@ inline FapTrack WalkTrack(uint32_t seed, int frames, const FapMask& mask, int st
     if (f.has(2)) f.expression = {(i / 8) % 7, (i * 3) % 64, (i / 5 + 2) % 7, 63 - (i * 7) % 64, i == 0 ? 1 : 0, i % 4 == 0};
     t.frames.push_back(f);
   }
+  return t;
+}
+
+// Motion and holds: WalkTrack's values, frozen over [first, last] of each hold, so that the
+// encoder's skip_static leaves those frames out (their viseme_def is 0; the first frame of a
+// hold keeps its own flag and is coded).
+inline FapTrack HoldTrack(uint32_t seed, int frames, const FapMask& mask,
+                          std::initializer_list<std::pair<int, int>> holds) {
+  FapTrack t = WalkTrack(seed, frames, mask);
+  for (const auto& [first, last] : holds)
+    for (int i = first + 1; i <= last && i < frames; ++i) {
+      const int64_t number = t.frames[static_cast<size_t>(i)].frame_number;
+      t.frames[static_cast<size_t>(i)] = t.frames[static_cast<size_t>(first)];
+      t.frames[static_cast<size_t>(i)].frame_number = number;
+      t.frames[static_cast<size_t>(i)].viseme.def = 0;
+    }
   return t;
 }
 
@@ -269,6 +286,16 @@ inline std::vector<Vector> BuildVectors() {
     j.extras[12].frames_to_skip = 40;  // an intra plane
     j.extras[20].frames_to_skip = 3;
     add("skip_frames.fba", "skip_frames with 1, 14, 15, 40 (chunked) and 3 frames", Encode(j));
+  }
+  {  // the encoder's own skips (skip_static, on by default): holds of 14, 15 (a 15 chunk then 0)
+     // and 39 frames, one across the intra plane at frame 50, one to the end of the stream
+    EncodeJob j{HoldTrack(51, 100, face | MaskOf({1}), {{5, 19}, {25, 40}, {44, 83}, {95, 99}}), {}, {}};
+    j.options.fap_quant = 2;
+    j.options.intra_period = 50;
+    add("skip_static.fba",
+        "encoder skips static frames (skip_static): holds of 14, 15 and 39 frames, one across an intra plane, one "
+        "to the end; fap_quant 2",
+        Encode(j));
   }
   {  // mask change mid-stream forces intra planes
     FapTrack a = WalkTrack(43, 20, face);

@@ -1,7 +1,7 @@
 // fba encode / fba decode, and the .fba part of fba info.
 //
 //   fba encode IN.fap -o OUT.fba [--quant Q] [--max-error E] [--intra-period N] [--start-codes]
-//                                [--ranges R] [--mirror-pairs]
+//                                [--ranges R] [--mirror-pairs] [--skip-static | --no-skip-static]
 //   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy] [--keep-gaps] [--coded-mask-only] [--fps F]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
@@ -40,6 +40,7 @@ struct EncodeArgs {
   int intra_period = 1000;
   bool start_codes = false;
   bool mirror_pairs = false;
+  bool skip_static = codec::EncoderOptions{}.skip_static;
   std::string ranges = "tight";
 };
 
@@ -56,6 +57,7 @@ void RunEncode(const EncodeArgs& a) {
   opt.intra_period = a.intra_period;
   opt.plane_start_codes = a.start_codes;
   opt.mirror_pairs = a.mirror_pairs;
+  opt.skip_static = a.skip_static;
   opt.fps = read.track.fps > 0 ? read.track.fps : 25.0;
   opt.source_name = name;
   static const std::map<std::string, codec::RangeChoice> kRanges = {
@@ -173,6 +175,10 @@ void AddCodecCommands(CLI::App& app) {
   enc->add_flag("--mirror-pairs", enc_args->mirror_pairs,
                 "leave out right FAPs equal to their left twin; the decoder's left/right copy restores them "
                 "(about a third fewer bits on symmetric tracks; needs a decoder with that copy)");
+  enc->add_flag("--skip-static,!--no-skip-static", enc_args->skip_static,
+                "skip frames that would leave every coded value unchanged (within the quantiser's bound or "
+                "--max-error): the plane before them carries skip_frames and a decoder holds its values; on by "
+                "default (it never costs bits; the decoded track is the same)");
   enc->add_option("--ranges", enc_args->ranges,
                   "min/max choice: tight (smallest codes per period, default), full (code 31), defaults (none sent)")
       ->check(CLI::IsMember({"tight", "full", "defaults"}));
@@ -206,24 +212,31 @@ void PrintStreamInfo(const std::string& path) {
   opt.source_name = path;
   const codec::DecodeResult r = codec::DecodeStream(bytes, opt);
   std::printf("%s: MPEG-4 FAP stream, %zu bytes\n", path.c_str(), bytes.size());
-  std::printf("%6s %8s %4s %5s %7s %5s %5s %10s\n", "plane", "frame", "type", "start", "bits", "quant", "faps",
-              "time (s)");
+  std::printf("%6s %8s %4s %5s %7s %5s %5s %10s %6s\n", "plane", "frame", "type", "start", "bits", "quant", "faps",
+              "time (s)", "skip");
   int64_t intra = 0;
   uint64_t plane_bits = 0;
   for (const codec::DecodedFrame& f : r.frames) {
     const codec::PlaneInfo& p = f.plane;
     intra += p.intra;
     plane_bits += p.bits;
-    std::printf("%6lld %8lld %4s %5s %7llu %5d %5d %10.3f\n", static_cast<long long>(p.plane),
+    std::printf("%6lld %8lld %4s %5s %7llu %5d %5d %10.3f %6lld\n", static_cast<long long>(p.plane),
                 static_cast<long long>(p.frame_index), p.intra ? "I" : "P", p.start_code ? "yes" : "",
-                static_cast<unsigned long long>(p.bits), p.fap_quant, p.active_faps, p.time_seconds);
+                static_cast<unsigned long long>(p.bits), p.fap_quant, p.active_faps, p.time_seconds,
+                static_cast<long long>(p.frames_skipped));
   }
   PrintWarnings(r.warnings);
-  const size_t frames = r.frames.size();
-  const double fps = frames ? r.frames.front().plane.frame_rate : codec::kDefaultStreamFrameRate;
+  // Frames are frame slots: a plane's skip_frames skips the slots after it (D's semantics).
+  const size_t planes = r.frames.size();
+  const size_t frames = planes ? static_cast<size_t>(r.frames.back().plane.frame_index + 1 +
+                                                     r.frames.back().plane.frames_skipped)
+                               : 0;
+  const double fps = planes ? r.frames.front().plane.frame_rate : codec::kDefaultStreamFrameRate;
   const double total_bits = static_cast<double>(bytes.size()) * 8;
-  std::printf("total: %zu frames (%lld intra, %lld P), %.0f bits", frames, static_cast<long long>(intra),
-              static_cast<long long>(frames - static_cast<size_t>(intra)), total_bits);
+  std::printf("total: %zu frames (%lld intra, %lld P", frames, static_cast<long long>(intra),
+              static_cast<long long>(planes - static_cast<size_t>(intra)));
+  if (frames > planes) std::printf(", %zu skipped", frames - planes);
+  std::printf("), %.0f bits", total_bits);
   if (frames) {
     const double per_frame = total_bits / static_cast<double>(frames);
     std::printf(", %.1f bits/frame (%.1f in planes), %.3f kbit/s at %.3f frames/s", per_frame,

@@ -3,6 +3,7 @@
 // conformance/vector_defs.h still producing the committed bytes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -155,6 +156,39 @@ TEST(Conformance, SkipFramesVectorDecodesToDsFrameSlots) {
       EXPECT_EQ(r.track.frames[static_cast<size_t>(slot)].frame_number, slot);
     }
   }
+}
+
+// The encoder's own skips (skip_static): the holds of the vector's track come back as skip
+// counts on the plane before them (D's semantics) and as held frames in the decoded track.
+TEST(Conformance, SkipStaticVectorSkipsTheHolds) {
+  const DecodeResult r = DecodeStream(ReadVector("skip_static.fba"));
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  std::vector<std::pair<int64_t, int64_t>> skips;  // (frame slot, frames skipped after it)
+  for (const DecodedFrame& f : r.frames)
+    if (f.plane.frames_skipped > 0) skips.emplace_back(f.plane.frame_index, f.plane.frames_skipped);
+  // Holds [5, 19], [25, 40], [44, 83] (cut by the intra plane at 50) and [95, 99].
+  EXPECT_EQ(skips, (std::vector<std::pair<int64_t, int64_t>>{{5, 14}, {25, 15}, {44, 5}, {50, 33}, {95, 4}}));
+  const FapFrame* held = nullptr;
+  ASSERT_EQ(r.track.frames.size(), 100u);
+  for (const auto& [slot, count] : skips) {
+    held = &r.track.frames[static_cast<size_t>(slot)];
+    for (int64_t k = 1; k <= count; ++k) {
+      const FapFrame& f = r.track.frames[static_cast<size_t>(slot + k)];
+      EXPECT_EQ(f.values, held->values) << "slot " << slot + k;
+      EXPECT_EQ(f.frame_number, slot + k);
+    }
+  }
+  // Within the quantiser's bound of the track it was made from, every frame.
+  using conformance::MaskRange;
+  const FapTrack in = conformance::HoldTrack(
+      51, 100, MaskRange(3, 18) | MaskRange(19, 26) | MaskRange(31, 38) | MaskRange(48, 50) | conformance::MaskOf({1}),
+      {{5, 19}, {25, 40}, {44, 83}, {95, 99}});
+  for (size_t i = 0; i < 100; ++i)
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+      if (in.frames[i].has(fap)) {
+        EXPECT_LE(std::abs(r.track.frames[i].value(fap) - in.frames[i].value(fap)), Fap(fap).qp * 2 / 2)
+            << "frame " << i << " FAP " << fap;
+      }
 }
 
 // §5.4 checked against values worked out by hand (see DefaultReloadStream).

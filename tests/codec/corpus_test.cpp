@@ -74,40 +74,49 @@ TEST(Corpus, QuantisationErrorIsBounded) {
       opt.fap_quant = q;
       auto enc = EncodeTrack(read->track, opt);
       ASSERT_TRUE(enc.ok()) << enc.status().message();
-      const DecodeResult dec = DecodeStream(enc->bytes);
+      // Every frame, the ones skip_static skipped included (they hold the frame before them).
+      const DecodeResult dec = DecodeStream(enc->bytes, {.output = {.hold_explicit = false}});
       ASSERT_TRUE(dec.error.ok()) << dec.error.message();
-      ASSERT_EQ(dec.frames.size(), read->track.frames.size());
-      for (size_t i = 0; i < dec.frames.size(); ++i) {
+      ASSERT_EQ(dec.track.frames.size(), read->track.frames.size());
+      for (size_t i = 0; i < dec.track.frames.size(); ++i) {
         const FapFrame& x = read->track.frames[i];
         for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
           if (!x.has(fap)) continue;
-          const int64_t err = std::llabs(int64_t{dec.frames[i].frame.value(fap)} - x.value(fap));
+          const int64_t err = std::llabs(int64_t{dec.track.frames[i].value(fap)} - x.value(fap));
           ASSERT_LE(err, int64_t{Fap(fap).qp} * q / 2) << "frame " << i << " FAP " << fap;
         }
         if (x.has(1)) {
-          ASSERT_EQ(dec.frames[i].frame.viseme.select1, x.viseme.select1);
+          ASSERT_EQ(dec.track.frames[i].viseme.select1, x.viseme.select1);
         }
       }
     }
   }
 }
 
-// conformance/bitrate.csv: "file,quant,frames,bits,bits_per_frame" at intra period 1000 with
-// the default encoder options. Recomputed here; an entry may improve, never get worse.
+// conformance/bitrate.csv: "file,quant,frames,bits,bits_per_frame,bits_no_skip,
+// bits_per_frame_no_skip" at intra period 1000, the default encoder options (skip_static on)
+// and the same with every frame coded. Recomputed here; an entry may improve, never get worse,
+// and skipping is never more than coding every frame.
 TEST(Corpus, BitrateNeverGetsWorse) {
   FBA_REQUIRE_SHARED();
   std::ifstream in(fba::testing::SourceDir() / "conformance" / "bitrate.csv");
   ASSERT_TRUE(in) << "conformance/bitrate.csv missing";
   std::string line;
   std::getline(in, line);
+  ASSERT_EQ(line, "file,quant,frames,bits,bits_per_frame,bits_no_skip,bits_per_frame_no_skip");
   std::map<std::pair<std::string, int>, std::string> committed;
   while (std::getline(in, line)) {
     std::stringstream row(line);
-    std::string file, quant, frames, bits;
+    std::string file, quant, frames, bits, bpf, bits_no_skip;
     std::getline(row, file, ',');
     std::getline(row, quant, ',');
     std::getline(row, frames, ',');
     std::getline(row, bits, ',');
+    std::getline(row, bpf, ',');
+    std::getline(row, bits_no_skip, ',');
+    if (bits != "error") {
+      EXPECT_LE(std::stoull(bits), std::stoull(bits_no_skip)) << file << " q " << quant << ": skipping cost bits";
+    }
     committed[{file, std::stoi(quant)}] = bits;
   }
   ASSERT_FALSE(committed.empty());
@@ -123,6 +132,10 @@ TEST(Corpus, BitrateNeverGetsWorse) {
     if (bits == "error") continue;  // was out of range: may now work, cannot get worse
     ASSERT_TRUE(enc.ok()) << enc.status().message();
     EXPECT_LE(enc->bytes.size() * 8, std::stoull(bits)) << "bitrate got worse";
+    opt.skip_static = false;
+    auto unskipped = EncodeTrack(read->track, opt);
+    ASSERT_TRUE(unskipped.ok());
+    EXPECT_LE(enc->bytes.size(), unskipped->bytes.size()) << "skipping static frames cost bits";
     ++checked;
   }
   EXPECT_GT(checked, 50);

@@ -170,8 +170,10 @@ TEST(MaxError, HoldsUnderEveryRangeChoiceAndStreamOption) {
       }
 }
 
-// A period of held values gives 6-bit P planes; whichever ends inside D's peek window before
-// the end code gets an empty skip_frames field (5 bits) and still decodes.
+// A period of held values gives 6-bit P planes (when they are coded: skip_static off);
+// whichever ends inside D's peek window before the end code gets an empty skip_frames field
+// (5 bits) and still decodes. With skip_static the held frames are skipped instead and the
+// decoded track still has every frame.
 TEST(MaxError, ShortLastPlanesArePaddedNotDropped) {
   int padded = 0;
   for (int frames = 2; frames <= 24; ++frames) {
@@ -184,7 +186,14 @@ TEST(MaxError, ShortLastPlanesArePaddedNotDropped) {
       track.frames.push_back(f);
     }
     for (const int e : {0, 3}) {
-      auto enc = Encoder::Create(Options(2, e, 1000));
+      EncoderOptions coded_all = Options(2, e, 1000);
+      coded_all.skip_static = false;
+      auto skipping = EncodeTrack(track, Options(2, e, 1000));
+      ASSERT_TRUE(skipping.ok());
+      const DecodeResult s = DecodeOrDie(skipping->bytes, ArithCoder::Rewind::kReferenceD);
+      ASSERT_EQ(s.track.frames.size(), track.frames.size()) << frames << " frames, E " << e;
+      ExpectWithinBound(track, s.track, 2, e, std::to_string(frames) + " frames, skipping");
+      auto enc = Encoder::Create(coded_all);
       ASSERT_TRUE(enc.ok());
       for (const FapFrame& f : track.frames) ASSERT_TRUE(enc->AddFrame(f).ok());
       ASSERT_TRUE(enc->Finish().ok());

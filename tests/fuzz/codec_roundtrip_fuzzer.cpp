@@ -1,7 +1,8 @@
 // Fuzz target: a random track and random encoder options from the input bytes, encoded and
 // decoded. The encoder either refuses with a message or produces a stream that decodes to the
 // same masks, every low-level value within the quantiser bound floor(QP * Q / 2) (or the
-// error-bounded mode's max(E, that bound)), and the same bytes when encoded a second time.
+// error-bounded mode's max(E, that bound)), and the same bytes when encoded a second time; the
+// static frames it skips come back as frames, and skipping them never costs bits.
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
@@ -62,11 +63,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto second = fba::codec::EncodeTrack(track, options);
   if (!second.ok() || second->bytes != first->bytes) std::abort();
 
-  const fba::codec::DecodeResult decoded = fba::codec::DecodeStream(first->bytes);
-  if (!decoded.error.ok() || decoded.frames.size() != track.frames.size()) std::abort();
+  // Every frame comes back, the ones skip_static skipped included (held from the frame before).
+  const fba::codec::DecodeResult decoded =
+      fba::codec::DecodeStream(first->bytes, {.lr_copy = false, .output = {.hold_explicit = false}});
+  if (!decoded.error.ok() || decoded.track.frames.size() != track.frames.size()) std::abort();
+  // Skipping static frames never costs bits.
+  fba::codec::EncoderOptions coded_all = options;
+  coded_all.skip_static = false;
+  auto unskipped = fba::codec::EncodeTrack(track, coded_all);
+  if (!unskipped.ok() || unskipped->bytes.size() < first->bytes.size()) std::abort();
   for (size_t f = 0; f < track.frames.size(); ++f) {
     const fba::FapFrame& want = track.frames[f];
-    const fba::FapFrame& got = decoded.frames[f].frame;
+    const fba::FapFrame& got = decoded.track.frames[f];
     if (got.mask != want.mask) std::abort();
     for (int n = fba::kFirstLowLevelFap; n <= fba::kNumFaps; ++n) {
       if (!want.has(n)) continue;

@@ -39,6 +39,8 @@ constexpr const char* kManifestNotes[] = {
     "# frames the stream skips are written, repeating the held values, so frame numbers have no gaps (skip_frames).",
     "# skip_frames.fba: its decoded md5 changed again with issue 18 (its stream did not): a plane's",
     "# number_of_frames_to_skip now skips the frames after that plane, as the reference decoder D does.",
+    "# quant_31.fba: its stream changed with issue 18 (its decoded md5 did not): the encoder now skips static",
+    "# frames (skip_static, on by default), 566 -> 552 bytes for the same decoded track.",
 };
 
 }  // namespace

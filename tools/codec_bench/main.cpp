@@ -2,12 +2,13 @@
 // speed in frames per second (single thread).
 //
 //   fba_codec_bench [--quant 0,1,4,8,31] [--intra-period 1000] [--naive] [--mirror-pairs]
-//                   [--speed [--speed-quant 1]]
+//                   [--no-skip-static] [--speed [--speed-quant 1]]
 //                   [--csv bitrate.csv] [--root DIR] FILE.fap...
 //
 // --naive sends range code 31 everywhere (E's API default). --csv writes
-// "file,quant,frames,bits,bits_per_frame" rows ("error" rows for values no range holds), files
-// named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
+// "file,quant,frames,bits,bits_per_frame,bits_no_skip,bits_per_frame_no_skip" rows ("error" rows
+// for values no range holds): the default encoder (skip_static on), then the same with every
+// frame coded; files named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
 #include <algorithm>
 #include <cstdint>
 #include <ctime>
@@ -58,7 +59,7 @@ double Rate(F&& fn, double min_seconds = 0.5) {
 int main(int argc, char** argv) {
   std::vector<int> quants = {0, 1, 4, 8, 31};
   int intra_period = 1000;
-  bool naive = false, speed = false, mirror = false;
+  bool naive = false, speed = false, mirror = false, skip_static = true;
   int speed_quant = 1;
   std::string csv_path, root;
   std::vector<std::string> files;
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
     else if (a == "--speed") speed = true;
     else if (a == "--speed-quant") speed_quant = std::atoi(next().c_str());
     else if (a == "--mirror-pairs") mirror = true;
+    else if (a == "--no-skip-static") skip_static = false;
     else if (a == "--csv") csv_path = next();
     else if (a == "--root") root = next();
     else files.push_back(a);
@@ -86,12 +88,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::string csv = "file,quant,frames,bits,bits_per_frame\n";
+  std::string csv = "file,quant,frames,bits,bits_per_frame,bits_no_skip,bits_per_frame_no_skip\n";
   std::printf("%-28s %6s", "file", "frames");
   for (int q : quants) std::printf("   q=%-3d", q);
   std::printf("   (bits/frame, intra period %d%s%s)\n", intra_period, naive ? ", code 31" : "",
               mirror ? ", mirrored pairs" : "");
-  std::vector<double> sums(quants.size(), 0.0);
+  std::vector<double> sums(quants.size(), 0.0), sums_no_skip(quants.size(), 0.0);
   std::vector<int> counts(quants.size(), 0);
   double enc_frames = 0, enc_seconds = 0, dec_frames = 0, dec_seconds = 0;
 
@@ -112,19 +114,28 @@ int main(int argc, char** argv) {
       opt.ranges = naive ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
       opt.source_name = name;
       opt.mirror_pairs = mirror;
+      opt.skip_static = skip_static;
       auto enc = fba::codec::EncodeTrack(track, opt);
-      if (!enc.ok()) {
+      fba::codec::EncoderOptions coded_all = opt;
+      coded_all.skip_static = false;
+      auto unskipped = fba::codec::EncodeTrack(track, coded_all);
+      if (!enc.ok() || !unskipped.ok()) {
         std::printf("   %-7s", "error");
-        csv += name + "," + std::to_string(quants[qi]) + "," + std::to_string(track.frames.size()) + ",error,error\n";
+        csv += name + "," + std::to_string(quants[qi]) + "," + std::to_string(track.frames.size()) +
+               ",error,error,error,error\n";
         continue;
       }
+      const double frames = static_cast<double>(track.frames.size());
       const double bits = static_cast<double>(enc->bytes.size()) * 8;
-      const double bpf = bits / static_cast<double>(track.frames.size());
+      const double bits_no_skip = static_cast<double>(unskipped->bytes.size()) * 8;
+      const double bpf = bits / frames;
       std::printf("   %7.1f", bpf);
       sums[qi] += bpf;
+      sums_no_skip[qi] += bits_no_skip / frames;
       ++counts[qi];
       char row[256];
-      std::snprintf(row, sizeof row, "%s,%d,%zu,%.0f,%.2f\n", name.c_str(), quants[qi], track.frames.size(), bits, bpf);
+      std::snprintf(row, sizeof row, "%s,%d,%zu,%.0f,%.2f,%.0f,%.2f\n", name.c_str(), quants[qi], track.frames.size(),
+                    bits, bpf, bits_no_skip, bits_no_skip / frames);
       csv += row;
       // Decoded output must match what the encoder reconstructed; a cheap sanity check.
       const fba::codec::DecodeResult dec = fba::codec::DecodeStream(enc->bytes);
@@ -155,6 +166,12 @@ int main(int argc, char** argv) {
   std::printf("%-28s %6s", "mean", "");
   for (size_t qi = 0; qi < quants.size(); ++qi) {
     if (counts[qi]) std::printf("   %7.1f", sums[qi] / counts[qi]);
+    else std::printf("   %-7s", "-");
+  }
+  std::printf("\n");
+  std::printf("%-28s %6s", "mean without skip_static", "");
+  for (size_t qi = 0; qi < quants.size(); ++qi) {
+    if (counts[qi]) std::printf("   %7.1f", sums_no_skip[qi] / counts[qi]);
     else std::printf("   %-7s", "-");
   }
   std::printf("\n");
