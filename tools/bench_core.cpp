@@ -368,11 +368,25 @@ std::vector<BenchSetting> DefaultSettings(const std::vector<int>& quants, const 
       const std::string period = "i" + std::to_string(o.intra_period);
       settings.push_back(ErrorBoundedSetting("eb q" + std::to_string(q) + " " + period, "error-bounded " + period, o));
     }
+  // The codec at the encoder's default intra period with every frame coded (skip_static off):
+  // what skipping static frames saves, row by row (it never costs bits).
+  if (!intra_periods.empty())
+    for (int q : quants) {
+      codec::EncoderOptions o;
+      o.fap_quant = q;
+      o.intra_period = intra_periods.back();
+      o.ranges = codec::RangeChoice::kTight;
+      o.skip_static = false;
+      const std::string period = "i" + std::to_string(o.intra_period);
+      settings.push_back(CodecSetting("noskip q" + std::to_string(q) + " " + period, "no skip " + period, o,
+                                      /*baseline=*/true));
+    }
   for (int q : quants) {
     codec::EncoderOptions o;
     o.fap_quant = q;
     o.intra_period = kNaiveIntraPeriod;
     o.ranges = codec::RangeChoice::kFull;
+    o.skip_static = false;  // E never emits skip_frames
     settings.push_back(CodecSetting("naive q" + std::to_string(q), "naive i" + std::to_string(kNaiveIntraPeriod), o,
                                     /*baseline=*/true));
   }

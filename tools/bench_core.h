@@ -72,8 +72,10 @@ BenchSetting FapTextSetting();
 BenchSetting ZlibTextSetting();
 
 // The default sweep: the codec at every quant x intra period (RangeChoice::kTight), the
-// error-bounded codec at every quant > 0 and the first intra period, the naive stream
-// (RangeChoice::kFull, intra 25) at every quant, then the three baselines.
+// error-bounded codec at every quant > 0 and the first intra period, the codec without
+// skip_static at every quant and the last intra period ("noskip qQ iP"), the naive stream
+// (RangeChoice::kFull, intra 25, no skips: E never sends them) at every quant, then the three
+// baselines.
 std::vector<BenchSetting> DefaultSettings(const std::vector<int>& quants, const std::vector<int>& intra_periods);
 
 inline const std::vector<int> kDefaultQuants = {0, 1, 2, 4, 8, 16, 31};

@@ -47,6 +47,9 @@ Result<LoadedInputs> DefaultInputs() {
   }
   FBA_ASSIGN_OR_RETURN(BenchInput mixed, Synthesized("synth:mixed", synthesis::DefaultMixedTimeline()));
   out.inputs.push_back(std::move(mixed));
+  FBA_ASSIGN_OR_RETURN(const synthesis::Timeline holds, synthesis::ParseTimeline(kHoldsTimeline, "synth:holds"));
+  FBA_ASSIGN_OR_RETURN(BenchInput held, Synthesized("synth:holds", holds));
+  out.inputs.push_back(std::move(held));
   return out;
 }
 

@@ -19,7 +19,14 @@ struct LoadedInputs {
   std::vector<std::string> warnings;  // the .fap reader's, one line each
 };
 
-// demo.fap (embedded), synth:joy ... synth:surprise (4 s each), synth:mixed (8 s); all 25 fps.
+// Long apex and neutral stretches (12 s): what skipping static frames is for.
+inline constexpr const char* kHoldsTimeline =
+    "1.0 joy onset=0.4 apex=3 offset=0.4\n"
+    "6.0 sadness onset=0.6 apex=3 offset=0.6\n"
+    "end 12\n";
+
+// demo.fap (embedded), synth:joy ... synth:surprise (4 s each), synth:mixed (8 s), synth:holds
+// (kHoldsTimeline, 12 s); all 25 fps.
 Result<LoadedInputs> DefaultInputs();
 
 // Files are read as .fap; a folder contributes every .fap below it (sorted, named by the path

@@ -96,6 +96,30 @@ TEST(BenchRegression, NoCommittedSizeGotLarger) {
     std::cout << "note: sizes improved on tools/data/bench_default.csv:\n" << better.str() << kRegenerate << "\n";
 }
 
+// skip_static (on by default) never costs bits: every "qQ iP" row is at most its "noskip qQ iP"
+// row, in the fresh run and in the committed table; on the input with holds it saves a lot.
+TEST(BenchRegression, SkippingStaticFramesNeverCostsBits) {
+  auto committed = testing::ParseCsv(Slurp((testing::SourceDir() / "tools/data/bench_default.csv").string()));
+  ASSERT_TRUE(committed.has_value());
+  for (const CsvTable* table : {&FreshSizes(), static_cast<const CsvTable*>(&*committed)}) {
+    const SizeTable sizes = ToSizes(*table);
+    int compared = 0;
+    for (const auto& [key, bits] : sizes) {
+      if (key.second.rfind("noskip ", 0) != 0) continue;
+      const auto skipping = sizes.find({key.first, key.second.substr(7)});
+      ASSERT_NE(skipping, sizes.end()) << key.first << " / " << key.second;
+      ASSERT_EQ(skipping->second.has_value(), bits.has_value()) << key.first << " / " << key.second;
+      if (!bits) continue;
+      EXPECT_LE(*skipping->second, *bits) << key.first << " / " << key.second;
+      ++compared;
+    }
+    EXPECT_GE(compared, 9 * 7);
+    const auto held = sizes.at({"synth:holds", "q4 i1000"}), coded_all = sizes.at({"synth:holds", "noskip q4 i1000"});
+    ASSERT_TRUE(held && coded_all);
+    EXPECT_LT(*held * 10, *coded_all * 9) << "skipping saves less than 10 % on the holds";
+  }
+}
+
 const std::map<std::string, std::string>* FindRow(const std::string& input, const std::string& setting) {
   for (const auto& row : FreshSizes().rows)
     if (row.at("input") == input && row.at("setting") == setting) return &row;
@@ -116,14 +140,16 @@ FapTrack SynthesizedArchetype(const std::string& name) {
 TEST(BenchRegression, RowsAreTheCodecsOwnSizes) {
   const FapTrack joy = SynthesizedArchetype("joy");
   ASSERT_EQ(joy.frames.size(), 100u);  // 4 s at 25 fps
-  for (const auto& [setting, quant, period, ranges] :
-       {std::tuple{"q4 i25", 4, 25, codec::RangeChoice::kTight},
-        std::tuple{"q1 i1000", 1, 1000, codec::RangeChoice::kTight},
-        std::tuple{"naive q8", 8, 25, codec::RangeChoice::kFull}}) {
+  for (const auto& [setting, quant, period, ranges, skip] :
+       {std::tuple{"q4 i25", 4, 25, codec::RangeChoice::kTight, true},
+        std::tuple{"q1 i1000", 1, 1000, codec::RangeChoice::kTight, true},
+        std::tuple{"noskip q1 i1000", 1, 1000, codec::RangeChoice::kTight, false},
+        std::tuple{"naive q8", 8, 25, codec::RangeChoice::kFull, false}}) {
     codec::EncoderOptions options;
     options.fap_quant = quant;
     options.intra_period = period;
     options.ranges = ranges;
+    options.skip_static = skip;
     auto stream = codec::EncodeTrack(joy, options);
     ASSERT_TRUE(stream.ok()) << stream.status().message();
     const auto* row = FindRow("synth:joy", setting);

@@ -60,8 +60,9 @@ TEST_F(CliBench, CsvHasTheColumnsAndPlausibleFacts) {
   auto table = testing::ParseCsv(Slurp(csv));
   ASSERT_TRUE(table.has_value());
   EXPECT_EQ(table->header, kFullColumns);
-  // 2 inputs x (4 codec + 3 error-bounded (quant > 0) + 4 naive + raw16 + text + zlib9 text).
-  ASSERT_EQ(table->rows.size(), 2u * 14u);
+  // 2 inputs x (4 codec + 3 error-bounded (quant > 0) + 4 without skip_static + 4 naive + raw16 +
+  // text + zlib9 text).
+  ASSERT_EQ(table->rows.size(), 2u * 18u);
 
   std::map<std::string, std::vector<std::pair<int, double>>> bits_by_curve;  // input|series -> (quant, bits)
   for (const auto& row : table->rows) {
@@ -95,7 +96,7 @@ TEST_F(CliBench, CsvHasTheColumnsAndPlausibleFacts) {
   }
   // Checked on these inputs: at a fixed intra period a coarser quantiser never costs bits
   // (tools/BENCH.md notes where the step from quant 0 to 1 does not hold on the demo track).
-  ASSERT_EQ(bits_by_curve.size(), 6u);  // 2 inputs x {codec i25, error-bounded i25, naive i25}
+  ASSERT_EQ(bits_by_curve.size(), 8u);  // 2 inputs x {codec, error-bounded, no skip, naive} i25
   for (auto& [curve, points] : bits_by_curve) {
     std::sort(points.begin(), points.end());
     for (size_t i = 1; i < points.size(); ++i)
@@ -128,8 +129,9 @@ TEST_F(CliBench, SizeCsvIsDeterministicAndHoldsOnlySizes) {
   auto table = testing::ParseCsv(text);
   ASSERT_TRUE(table.has_value());
   EXPECT_EQ(table->header, (std::vector<std::string>{"input", "setting", "frames", "bits", "bits_per_frame"}));
-  // 2 inputs x (2 quants x 2 intra periods + 2 error-bounded + 2 naive + 3 baselines).
-  EXPECT_EQ(table->rows.size(), 2u * 11u);
+  // 2 inputs x (2 quants x 2 intra periods + 2 error-bounded + 2 without skip_static + 2 naive +
+  // 3 baselines).
+  EXPECT_EQ(table->rows.size(), 2u * 13u);
 }
 
 TEST_F(CliBench, NoRenderDrawsOnlyTheFapPanel) {
@@ -151,7 +153,7 @@ TEST_F(CliBench, CsvToStandardOutputReplacesTheTable) {
   auto table = testing::ParseCsv(r.out);
   ASSERT_TRUE(table.has_value()) << r.out;
   EXPECT_EQ(table->header, kFullColumns);
-  EXPECT_EQ(table->rows.size(), 2u * 6u);  // q4 i25, eb q4 i25, naive q4, 3 baselines
+  EXPECT_EQ(table->rows.size(), 2u * 7u);  // q4 i25, eb q4 i25, noskip q4 i25, naive q4, 3 baselines
 }
 
 TEST(CliBenchInputs, ValuesTooLargeGiveNaRowsNotACrash) {
@@ -179,7 +181,7 @@ TEST(CliBenchInputs, ValuesTooLargeGiveNaRowsNotACrash) {
       EXPECT_NE(row.at("note").find("big.fap: frame 1: FAP 3"), std::string::npos) << row.at("note");
     }
   }
-  EXPECT_EQ(na, 2 + 1 + 2 + 1);  // q0/q31 codec, eb q31, q0/q31 naive, raw16
+  EXPECT_EQ(na, 2 + 1 + 2 + 2 + 1);  // q0/q31 codec, eb q31, q0/q31 without skip, q0/q31 naive, raw16
   EXPECT_NE(r.out.find("n/a: "), std::string::npos) << r.out;
 }
 
@@ -193,7 +195,7 @@ TEST(CliBenchInputs, FolderInputReadsEveryFapBelowIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto table = testing::ParseCsv(r.out);
   ASSERT_TRUE(table.has_value()) << r.out;
-  ASSERT_EQ(table->rows.size(), 2u * 6u);
+  ASSERT_EQ(table->rows.size(), 2u * 7u);
   EXPECT_EQ(table->rows.front().at("input"), "b.fap");
   EXPECT_EQ(table->rows.back().at("input"), "sub/a.fap");
 }
