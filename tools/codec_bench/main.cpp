@@ -5,7 +5,7 @@
 //                   [--no-skip-static] [--speed [--speed-quant 1]]
 //                   [--csv bitrate.csv] [--root DIR] FILE.fap...
 //
-// --naive sends range code 31 everywhere (E's API default). --csv writes
+// --naive sends range code 31 everywhere (E's API default) and no skips. --csv writes
 // "file,quant,frames,bits,bits_per_frame,bits_no_skip,bits_per_frame_no_skip" rows ("error" rows
 // for values no range holds): the default encoder (skip_static on), then the same with every
 // frame coded; files named relative to --root (conformance/bitrate.csv uses --root <corpus>/fap).
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       opt.ranges = naive ? fba::codec::RangeChoice::kFull : fba::codec::RangeChoice::kTight;
       opt.source_name = name;
       opt.mirror_pairs = mirror;
-      opt.skip_static = skip_static;
+      opt.skip_static = skip_static && !naive;  // E never sends skip_frames
       auto enc = fba::codec::EncodeTrack(track, opt);
       fba::codec::EncoderOptions coded_all = opt;
       coded_all.skip_static = false;
