@@ -11,7 +11,7 @@
 
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
-#include "fifo_reader.h"
+#include "output_test_util.h"
 #include "test_support.h"
 
 namespace fba {
@@ -22,17 +22,8 @@ using testing::RunCli;
 
 std::string Q(const std::string& s) { return "'" + s + "'"; }
 
-struct stat Lstat(const std::string& path) {
-  struct stat st {};
-  EXPECT_EQ(::lstat(path.c_str(), &st), 0) << path;
-  return st;
-}
-
-std::string Slurp(const std::string& path) {
-  auto text = ReadWholeFile(path);
-  EXPECT_TRUE(text.ok()) << text.status().message();
-  return text.ok() ? *text : std::string();
-}
+using testing::Lstat;
+using testing::Slurp;
 
 // A command line with OUT where the output goes, and what its output must look like.
 struct Writer {

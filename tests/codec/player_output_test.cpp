@@ -132,6 +132,20 @@ void ExpectHeldValuesOfD(const std::string& stream, const FapTrack& written) {
   }
 }
 
+// The library's decode of a stream, written as fba decode writes it, checked both ways.
+void ExpectDecodePlays(const std::string& stream, const std::string& name, bool no_warnings = false) {
+  const DecodeResult d = DecodeStream(stream);
+  ASSERT_TRUE(d.error.ok()) << name << ": " << d.error.message();
+  if (no_warnings) {
+    EXPECT_TRUE(FapPlayerWarnings(d.track, name, "--fps").empty()) << name;
+  }
+  const std::string text = WriteFapText(d.track);
+  ExpectPlaysInThePlayers(text, name);
+  auto read = ReadFapText(text);
+  ASSERT_TRUE(read.ok()) << name;
+  ExpectHeldValuesOfD(stream, read->track);
+}
+
 fs::path VectorDir() { return fba::testing::SourceDir() / "conformance" / "vectors"; }
 
 // `fba decode` writes WriteFapText(DecodeStream(...).track) with the stream's base name (checked
@@ -159,14 +173,7 @@ TEST(PlayerOutput, DecodeOfEveryConformanceVector) {
   for (const auto& entry : fs::directory_iterator(VectorDir())) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("fail_", 0) == 0) continue;
-    const std::string stream = ReadText(entry.path().string());
-    const DecodeResult d = DecodeStream(stream);
-    ASSERT_TRUE(d.error.ok()) << d.error.message();
-    const std::string text = WriteFapText(d.track);
-    ExpectPlaysInThePlayers(text, name);
-    auto read = ReadFapText(text);
-    ASSERT_TRUE(read.ok());
-    ExpectHeldValuesOfD(stream, read->track);
+    ExpectDecodePlays(ReadText(entry.path().string()), name);
     ++decoded;
   }
   EXPECT_GE(decoded, 19);
@@ -183,15 +190,7 @@ TEST(PlayerOutput, DecodeOfEveryCorpusTrack) {
     for (const int period : {1, 25}) {
       auto stream = EncodeTrack(input->track, {.intra_period = period});
       ASSERT_TRUE(stream.ok()) << name << ": " << stream.status().message();
-      const std::string bytes(stream->bytes.begin(), stream->bytes.end());
-      const DecodeResult d = DecodeStream(bytes);
-      ASSERT_TRUE(d.error.ok()) << name << ": " << d.error.message();
-      const std::string text = WriteFapText(d.track);
-      EXPECT_TRUE(FapPlayerWarnings(d.track, name, "--fps").empty()) << name;
-      ExpectPlaysInThePlayers(text, name);
-      auto read = ReadFapText(text);
-      ASSERT_TRUE(read.ok());
-      ExpectHeldValuesOfD(bytes, read->track);
+      ExpectDecodePlays(std::string(stream->bytes.begin(), stream->bytes.end()), name, /*no_warnings=*/true);
     }
     ++decoded;
   }

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "fifo_reader.h"
+#include "output_test_util.h"
 #include "test_support.h"
 
 namespace fba {
@@ -20,17 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct stat Lstat(const std::string& path) {
-  struct stat st {};
-  EXPECT_EQ(::lstat(path.c_str(), &st), 0) << path;
-  return st;
-}
-
-std::string Slurp(const std::string& path) {
-  auto text = ReadWholeFile(path);
-  EXPECT_TRUE(text.ok()) << text.status().message();
-  return text.ok() ? *text : std::string();
-}
+using testing::Lstat;
+using testing::Slurp;
 
 size_t EntriesIn(const fs::path& dir) {
   size_t n = 0;

@@ -1,14 +1,31 @@
-// A FIFO read to its end on a thread, for tests of commands that write into one.
+// Helpers of the tests of outputs (fba/file_io.h's rule): a FIFO read to its end on a thread,
+// lstat, and a file's bytes.
 #pragma once
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <string>
 #include <thread>
 #include <utility>
 
+#include "fba/file_io.h"
+
 namespace fba::testing {
+
+inline struct stat Lstat(const std::string& path) {
+  struct stat st {};
+  EXPECT_EQ(::lstat(path.c_str(), &st), 0) << path;
+  return st;
+}
+
+inline std::string Slurp(const std::string& path) {
+  auto bytes = ReadWholeFile(path);
+  EXPECT_TRUE(bytes.ok()) << bytes.status().message();
+  return bytes.ok() ? *bytes : std::string();
+}
 
 class FifoReader {
  public:
