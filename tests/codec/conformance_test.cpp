@@ -3,10 +3,12 @@
 // conformance/vector_defs.h still producing the committed bytes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "codec/decoder.h"
@@ -30,9 +32,13 @@ std::vector<ManifestRow> ReadManifest() {
   std::ifstream in(fba::testing::SourceDir() / "conformance" / "manifest.csv");
   std::vector<ManifestRow> rows;
   std::string line;
-  std::getline(in, line);  // header
+  bool header = true;
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;  // notes on why hashes changed
+    if (std::exchange(header, false)) {
+      EXPECT_EQ(line, "file,expect,stream_md5,decoded_fap_md5,frames,error,covers");
+      continue;
+    }
     const std::vector<std::string> f = fba::testing::SplitCsvLine(line);
     if (f.size() != 7) {
       ADD_FAILURE() << "bad manifest line: " << line;
@@ -94,6 +100,7 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
     opt.source_name = row.file;
     const DecodeResult whole = DecodeStream(stream, opt);
     StreamDecoder dec(opt);
+    TrackBuilder builder;
     std::vector<FapFrame> frames;
     size_t fed = 0;
     DecodedFrame f;
@@ -104,8 +111,13 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
         error = ev.status();
         break;
       }
-      if (*ev == DecodeEvent::kEndOfStream) break;
-      if (*ev == DecodeEvent::kFrame) frames.push_back(FrameForOutput(f));
+      if (*ev == DecodeEvent::kEndOfStream) {
+        ASSERT_TRUE(builder.Finish(dec.frame_slots(), frames, row.file).ok());
+        break;
+      }
+      if (*ev == DecodeEvent::kFrame) {
+        ASSERT_TRUE(builder.Add(f, frames, row.file).ok());
+      }
       if (*ev == DecodeEvent::kNeedMoreData) {
         if (fed < stream.size()) dec.Push(std::string_view(stream).substr(fed++, 1));
         else dec.PushEnd();
@@ -114,6 +126,69 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
     EXPECT_EQ(frames, whole.track.frames);
     EXPECT_EQ(error.message(), whole.error.message());
   }
+}
+
+// D applies a plane's number_of_frames_to_skip after that plane (issue 18): the vector skips
+// 1, 14, 15, 40 and 3 frames after planes 2, 5, 9, 12 and 20. Slots worked out by hand from
+// that rule; the decoded track fills the skipped slots with the held values.
+TEST(Conformance, SkipFramesVectorDecodesToDsFrameSlots) {
+  const std::string stream = ReadVector("skip_frames.fba");
+  const DecodeResult r = DecodeStream(stream);
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  ASSERT_EQ(r.frames.size(), 30u);
+  std::vector<int64_t> want;
+  for (int64_t p = 0; p <= 2; ++p) want.push_back(p);    // 0 1 2, then 1 skipped
+  for (int64_t p = 3; p <= 5; ++p) want.push_back(p + 1);  // 4 5 6, then 14 skipped
+  for (int64_t p = 6; p <= 9; ++p) want.push_back(p + 15);   // 21..24, then 15
+  for (int64_t p = 10; p <= 12; ++p) want.push_back(p + 30);  // 40..42, then 40
+  for (int64_t p = 13; p <= 20; ++p) want.push_back(p + 70);  // 83..90, then 3
+  for (int64_t p = 21; p <= 29; ++p) want.push_back(p + 73);  // 94..102
+  for (size_t i = 0; i < 30; ++i) EXPECT_EQ(r.frames[i].plane.frame_index, want[i]) << "plane " << i;
+  EXPECT_EQ(r.frames[2].plane.frames_skipped, 1);
+  ASSERT_EQ(r.track.frames.size(), 103u);
+  for (size_t i = 0; i < 30; ++i) {
+    const FapFrame& plane = r.track.frames[static_cast<size_t>(want[i])];
+    EXPECT_EQ(plane.values, r.frames[i].frame.values) << "plane " << i;
+    // The slots its skips cover hold its values.
+    const int64_t next = i + 1 < 30 ? want[i + 1] : 103;
+    for (int64_t slot = want[i] + 1; slot < next; ++slot) {
+      EXPECT_EQ(r.track.frames[static_cast<size_t>(slot)].values, plane.values) << "slot " << slot;
+      EXPECT_EQ(r.track.frames[static_cast<size_t>(slot)].frame_number, slot);
+    }
+  }
+}
+
+// The encoder's own skips (skip_static): the holds of the vector's track come back as skip
+// counts on the plane before them (D's semantics) and as held frames in the decoded track.
+TEST(Conformance, SkipStaticVectorSkipsTheHolds) {
+  const DecodeResult r = DecodeStream(ReadVector("skip_static.fba"));
+  ASSERT_TRUE(r.error.ok()) << r.error.message();
+  std::vector<std::pair<int64_t, int64_t>> skips;  // (frame slot, frames skipped after it)
+  for (const DecodedFrame& f : r.frames)
+    if (f.plane.frames_skipped > 0) skips.emplace_back(f.plane.frame_index, f.plane.frames_skipped);
+  // Holds [5, 19], [25, 40], [44, 83] (cut by the intra plane at 50) and [95, 99].
+  EXPECT_EQ(skips, (std::vector<std::pair<int64_t, int64_t>>{{5, 14}, {25, 15}, {44, 5}, {50, 33}, {95, 4}}));
+  const FapFrame* held = nullptr;
+  ASSERT_EQ(r.track.frames.size(), 100u);
+  for (const auto& [slot, count] : skips) {
+    held = &r.track.frames[static_cast<size_t>(slot)];
+    for (int64_t k = 1; k <= count; ++k) {
+      const FapFrame& f = r.track.frames[static_cast<size_t>(slot + k)];
+      EXPECT_EQ(f.values, held->values) << "slot " << slot + k;
+      EXPECT_EQ(f.frame_number, slot + k);
+    }
+  }
+  // Within the quantiser's bound of the track it was made from, every frame.
+  using conformance::MaskRange;
+  const FapTrack in = conformance::HoldTrack(
+      51, 100, MaskRange(3, 18) | MaskRange(19, 26) | MaskRange(31, 38) | MaskRange(48, 50) | conformance::MaskOf({1}),
+      {{5, 19}, {25, 40}, {44, 83}, {95, 99}});
+  for (size_t i = 0; i < 100; ++i)
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+      if (in.frames[i].has(fap)) {
+        EXPECT_LE(std::abs(r.track.frames[i].value(fap) - in.frames[i].value(fap)), Fap(fap).qp * 2 / 2)
+            << "frame " << i << " FAP " << fap;
+      }
 }
 
 // §5.4 checked against values worked out by hand (see DefaultReloadStream).

@@ -69,10 +69,12 @@ TEST(RoundTrip, HighLevelFaps) {
       EXPECT_EQ(a.expression.select2, b.expression.select2);
       EXPECT_EQ(a.expression.init_face, b.expression.init_face);
       EXPECT_EQ(a.expression.def, b.expression.def);
-      const int bound = q / 2;
-      EXPECT_LE(std::abs(a.viseme.blend - b.viseme.blend), bound) << "q " << q << " frame " << i;
-      EXPECT_LE(std::abs(a.expression.intensity1 - b.expression.intensity1), bound);
-      EXPECT_LE(std::abs(a.expression.intensity2 - b.expression.intensity2), bound);
+      // Half a step, or a whole one where the nearest level would reconstruct above 63 (the
+      // encoder then takes the one below it).
+      auto bound = [q](int value) { return value + q / 2 > kMaxHighLevelWeight ? q : q / 2; };
+      EXPECT_LE(std::abs(a.viseme.blend - b.viseme.blend), bound(a.viseme.blend)) << "q " << q << " frame " << i;
+      EXPECT_LE(std::abs(a.expression.intensity1 - b.expression.intensity1), bound(a.expression.intensity1));
+      EXPECT_LE(std::abs(a.expression.intensity2 - b.expression.intensity2), bound(a.expression.intensity2));
     }
   }
 }
@@ -117,7 +119,10 @@ TEST(RoundTrip, MaskChangeForcesIntraPlane) {
   }
   const DecodeResult dec = DecodeStream(enc->bytes, {.lr_copy = false});
   ASSERT_TRUE(dec.error.ok()) << dec.error.message();
-  ExpectSameFaps(a, dec.track);
+  ExpectSameFaps(testing::WithHeldValues(a), dec.track);  // FAPs that left the mask are held
+  const DecodeResult coded = DecodeStream(enc->bytes, {.lr_copy = false, .output = {.hold_explicit = false}});
+  ASSERT_TRUE(coded.error.ok()) << coded.error.message();
+  ExpectSameFaps(a, coded.track);  // the coded masks
 }
 
 TEST(RoundTrip, ValueBeyondEveryRangeCodeIsAClearError) {
@@ -167,10 +172,18 @@ TEST(RoundTrip, FrameRateTimeCodeAndSkips) {
   ASSERT_TRUE(dec.error.ok()) << dec.error.message();
   ASSERT_EQ(dec.frames.size(), 40u);
   EXPECT_NEAR(dec.track.fps, 30000.0 / 1001.0, 1e-9);
-  EXPECT_EQ(dec.frames[2].plane.frame_index, 2);
-  EXPECT_EQ(dec.frames[3].plane.frame_index, 5);
+  // D's semantics: a plane's skips follow it.
+  EXPECT_EQ(dec.frames[3].plane.frame_index, 3);
   EXPECT_EQ(dec.frames[3].plane.frames_skipped, 2);
-  EXPECT_EQ(dec.frames[20].plane.frame_index, 20 + 2 + 40);
+  EXPECT_EQ(dec.frames[4].plane.frame_index, 6);
+  EXPECT_EQ(dec.frames[20].plane.frame_index, 20 + 2);
+  EXPECT_EQ(dec.frames[21].plane.frame_index, 21 + 2 + 40);
+  // The decoded track: every slot, the skipped ones holding the frame before them.
+  ASSERT_EQ(dec.track.frames.size(), 40u + 2 + 40);
+  for (const size_t slot : {3, 4, 5}) EXPECT_EQ(dec.track.frames[slot].values, dec.frames[3].frame.values) << slot;
+  EXPECT_EQ(dec.track.frames[6].values, dec.frames[4].frame.values);
+  for (size_t slot = 22; slot <= 62; ++slot) EXPECT_EQ(dec.track.frames[slot].values, dec.frames[20].frame.values) << slot;
+  for (size_t slot = 0; slot < dec.track.frames.size(); ++slot) EXPECT_EQ(dec.track.frames[slot].frame_number, static_cast<int64_t>(slot));
   EXPECT_NEAR(dec.frames[0].plane.time_seconds, 3723.0, 1e-9);
   EXPECT_NEAR(dec.frames[25].plane.time_seconds, 3723.0 + (25 + 42) * 1001.0 / 30000.0, 1e-9);
   EXPECT_TRUE(dec.frames[0].plane.temporal.has_time_code);
