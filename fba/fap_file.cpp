@@ -5,12 +5,20 @@
 //
 // Memory is bounded by the text, never by what the text claims: lines are scanned in place,
 // tokens are never collected into containers, and the header's frame count is only a hint.
+//
+// One parser serves both entry points. It takes one meaningful line at a time from a line
+// splitter that works on whatever text is available: ReadFapText hands it a whole text,
+// FapStreamReader the text of a pipe as it arrives. The rules, the messages and the results
+// are therefore the same however the text is split.
 #include "fba/fap_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <system_error>
+#include <utility>
 
 #include "fba/file_io.h"
 #include "fba/text_lines.h"
@@ -48,53 +56,73 @@ struct ValueCounts {
   }
 };
 
+// The rules of the format, one meaningful line at a time: the first line (a header, a message
+// label or already a mask line), then mask and value lines in turn.
 class FapParser {
  public:
-  FapParser(std::string_view text, const FapReadOptions& options)
-      : text_(text), options_(options), diagnostics_(options.source_name, result_.warnings) {}
+  explicit FapParser(const FapReadOptions& options)
+      : options_(options), diagnostics_(options.source_name, result_.warnings) {}
+  FapParser(const FapParser&) = delete;
+  FapParser& operator=(const FapParser&) = delete;
 
-  Result<FapReadResult> Run() {
+  Status CheckOptions() const {
     if (!(options_.headerless_fps > 0 && options_.headerless_fps <= text::kMaxFps)) {
       return InvalidArgument(options_.source_name + ": headerless frame rate must be in (0, 1000], got " +
                              std::to_string(options_.headerless_fps));
     }
-    if (text_.substr(0, text::kUtf8Bom.size()) == text::kUtf8Bom) text_.remove_prefix(text::kUtf8Bom.size());
-    text::Lines lines(text_);
-    std::string_view line;
-    int64_t number = 0;
-    if (!lines.Next(line, number)) {
-      return Error(std::max<int64_t>(lines.physical_lines(), 1),
+    return Status::Ok();
+  }
+
+  // Returns true when the line completed a frame, which is then in `frame`.
+  Result<bool> Line(std::string_view line, int64_t number, FapFrame& frame) {
+    if (expect_ == Expect::kFirstLine) {
+      header_line_ = number;
+      expect_ = Expect::kMask;
+      if (LooksLikeMaskLine(line)) {
+        StartHeaderless(number);  // and the line is the first mask line
+      } else if (Tokens(line).CountRemaining() == 1) {
+        FBA_RETURN_IF_ERROR(ReadMessageLabel(line, number));
+        return false;
+      } else {
+        FBA_RETURN_IF_ERROR(ParseHeader(line, number));
+        return false;
+      }
+    }
+    if (expect_ == Expect::kMask) {
+      pending_ = FapFrame{};
+      counts_ = ValueCounts{};
+      mask_line_ = number;
+      FBA_RETURN_IF_ERROR(ParseMask(line, number, pending_.mask, counts_));
+      expect_ = Expect::kValues;
+      return false;
+    }
+    FBA_RETURN_IF_ERROR(ParseValues(line, number, mask_line_, counts_, pending_));
+    frame = pending_;
+    ++frames_;
+    expect_ = Expect::kMask;
+    return true;
+  }
+
+  // At the end of the text, after `physical_lines` lines.
+  Status End(int64_t physical_lines) {
+    if (expect_ == Expect::kFirstLine) {
+      return Error(std::max<int64_t>(physical_lines, 1),
                    "expected a header 'version name fps nframes' or a mask line, found end of file");
     }
-    bool have_pending = true;  // `line` already holds the first mask line candidate
-    if (LooksLikeMaskLine(line)) {
-      StartHeaderless(number);
-    } else if (Tokens(line).CountRemaining() == 1) {
-      FBA_RETURN_IF_ERROR(ReadMessageLabel(line, number));
-      have_pending = false;
-    } else {
-      FBA_RETURN_IF_ERROR(ParseHeader(line, number));
-      have_pending = false;
-    }
-    header_line_ = number;
-    result_.track.frames.reserve(static_cast<size_t>(
-        std::min<int64_t>(result_.declared_frames, static_cast<int64_t>(text_.size() / kMinBytesPerFrame) + 1)));
-
-    for (;;) {
-      if (!have_pending && !lines.Next(line, number)) break;
-      have_pending = false;
-      FapFrame frame;
-      ValueCounts counts;
-      const int64_t mask_line = number;
-      FBA_RETURN_IF_ERROR(ParseMask(line, number, frame.mask, counts));
-      if (!lines.Next(line, number)) {
-        return Error(mask_line, "expected a value line after this mask line, found end of file");
-      }
-      FBA_RETURN_IF_ERROR(ParseValues(line, number, mask_line, counts, frame));
-      result_.track.frames.push_back(frame);
+    if (expect_ == Expect::kValues) {
+      return Error(mask_line_, "expected a value line after this mask line, found end of file");
     }
     return Finish();
   }
+
+  Status LineTooLong(int64_t number) const {
+    return Error(number, "expected a line of at most " + std::to_string(kMaxFapLineBytes) + " bytes, found a longer one");
+  }
+
+  // The header (a track without frames), the warnings so far and the header's claims.
+  const FapReadResult& header() const { return result_; }
+  bool header_read() const { return expect_ != Expect::kFirstLine; }
+  FapReadResult TakeHeader() { return std::move(result_); }
 
  private:
   Status Error(int64_t line, const std::string& what) const { return diagnostics_.Error(line, what); }
@@ -293,29 +321,97 @@ class FapParser {
     return Status::Ok();
   }
 
-  Result<FapReadResult> Finish() {
-    const auto present = static_cast<int64_t>(result_.track.frames.size());
-    if (present == 0 && (result_.headerless || result_.declared_frames > 0)) {
+  Status Finish() {
+    if (frames_ == 0 && (result_.headerless || result_.declared_frames > 0)) {
       return Error(header_line_, (result_.headerless ? std::string("expected mask and value lines")
                                                      : "header declares " + std::to_string(result_.declared_frames) +
                                                            " frames; expected mask and value lines") +
                                      ", found end of file");
     }
-    if (!result_.headerless && present != result_.declared_frames) {
-      Warn(header_line_, text::DeclaredFramesMismatch(result_.declared_frames, present));
+    if (!result_.headerless && frames_ != result_.declared_frames) {
+      Warn(header_line_, text::DeclaredFramesMismatch(result_.declared_frames, frames_));
     }
-    return std::move(result_);
+    return Status::Ok();
   }
 
-  std::string_view text_;
+  enum class Expect { kFirstLine, kMask, kValues };
+
   const FapReadOptions& options_;
-  FapReadResult result_;
+  FapReadResult result_;  // header and warnings; the frames go to the caller one by one
   text::Diagnostics diagnostics_;
+  Expect expect_ = Expect::kFirstLine;
+  FapFrame pending_;  // the frame whose mask line has been read
+  ValueCounts counts_;
+  int64_t mask_line_ = 0;
+  int64_t frames_ = 0;
   int64_t header_line_ = 1;
   bool warned_greta_mask_ = false;
   bool warned_greta_extra_ = false;
   bool warned_float_ = false;
   bool warned_one_value_ = false;
+};
+
+// The line splitter feeding the parser: the whole reader, on the text available so far. An
+// error is final: every later call returns it again.
+class FapScanner {
+ public:
+  explicit FapScanner(FapReadOptions options) : options_(std::move(options)), parser_(options_) {}
+  FapScanner(const FapScanner&) = delete;
+  FapScanner& operator=(const FapScanner&) = delete;
+
+  // `text` is the input not consumed yet (`final`: no more will come); `consumed` says how
+  // much of it this call used.
+  Result<FapReadEvent> Next(std::string_view text, bool final, size_t& consumed, FapFrame& frame) {
+    consumed = 0;
+    if (!failure_.ok()) return failure_;
+    if (ended_) return FapReadEvent::kEndOfFile;
+    if (!started_) {
+      // A UTF-8 byte order mark before the first line is dropped (wait for three bytes).
+      if (!final && text.size() < text::kUtf8Bom.size() && text::kUtf8Bom.substr(0, text.size()) == text)
+        return FapReadEvent::kNeedMoreData;
+      started_ = true;
+      if (Status st = parser_.CheckOptions(); !st.ok()) return Fail(std::move(st));
+      if (text.substr(0, text::kUtf8Bom.size()) == text::kUtf8Bom) consumed = text::kUtf8Bom.size();
+    }
+    for (;;) {
+      size_t used = 0;
+      text::TextLine line;
+      const auto got = splitter_.Next(text.substr(consumed), final, /*skip_comments=*/true, used, line);
+      consumed += used;
+      switch (got) {
+        case text::LineSplitter::Got::kNeedMore:
+          return FapReadEvent::kNeedMoreData;
+        case text::LineSplitter::Got::kTooLong:
+          return Fail(parser_.LineTooLong(splitter_.too_long_line()));
+        case text::LineSplitter::Got::kEnd:
+          if (Status st = parser_.End(splitter_.physical_lines()); !st.ok()) return Fail(std::move(st));
+          ended_ = true;
+          return FapReadEvent::kEndOfFile;
+        case text::LineSplitter::Got::kLine: {
+          Result<bool> completed = parser_.Line(line.text, line.number, frame);
+          if (!completed.ok()) return Fail(completed.status());
+          if (*completed) return FapReadEvent::kFrame;
+          break;
+        }
+      }
+    }
+  }
+
+  FapParser& parser() { return parser_; }
+  const FapParser& parser() const { return parser_; }
+
+ private:
+  Result<FapReadEvent> Fail(Status status) {
+    failure_ = std::move(status);
+    return failure_;
+  }
+
+  FapReadOptions options_;  // the parser refers to it
+  text::LineSplitter splitter_{kMaxFapLineBytes};
+  FapParser parser_;
+  Status failure_;
+  bool started_ = false;
+  bool ended_ = false;
 };
 
 // The writer's name must read back as the same name: it sits between the version and the
@@ -332,13 +428,71 @@ std::string HeaderName(const std::string& name) {
 }  // namespace
 
 Result<FapReadResult> ReadFapText(std::string_view text, const FapReadOptions& options) {
-  return FapParser(text, options).Run();
+  FapScanner scanner(options);
+  std::vector<FapFrame> frames;
+  FapFrame frame;
+  size_t pos = 0;
+  for (;;) {
+    size_t used = 0;
+    FBA_ASSIGN_OR_RETURN(const FapReadEvent event, scanner.Next(text.substr(pos), true, used, frame));
+    pos += used;
+    if (event == FapReadEvent::kEndOfFile) break;
+    if (frames.empty()) {
+      frames.reserve(static_cast<size_t>(std::min<int64_t>(scanner.parser().header().declared_frames,
+                                                           static_cast<int64_t>(text.size() / kMinBytesPerFrame) + 1)));
+    }
+    frames.push_back(frame);
+  }
+  FapReadResult result = scanner.parser().TakeHeader();
+  result.track.frames = std::move(frames);
+  return result;
 }
 
 Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions options) {
   FBA_ASSIGN_OR_RETURN(std::string text, ReadWholeFile(path));
   options.source_name = path;
   return ReadFapText(text, options);
+}
+
+struct FapStreamReader::Impl {
+  explicit Impl(FapReadOptions options) : scanner(std::move(options)) {}
+  FapScanner scanner;
+  std::string buffer;  // the input not consumed yet starts at `pos`
+  size_t pos = 0;
+  bool end = false;
+};
+
+FapStreamReader::FapStreamReader(FapReadOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+FapStreamReader::~FapStreamReader() = default;
+FapStreamReader::FapStreamReader(FapStreamReader&&) noexcept = default;
+FapStreamReader& FapStreamReader::operator=(FapStreamReader&&) noexcept = default;
+
+void FapStreamReader::Push(std::string_view bytes) {
+  Impl& s = *impl_;
+  if (s.end) return;
+  if (s.pos > 0 && s.pos >= s.buffer.size() / 2) {  // amortised: each byte moves at most once more
+    s.buffer.erase(0, s.pos);
+    s.pos = 0;
+  }
+  s.buffer.append(bytes);
+}
+
+void FapStreamReader::PushEnd() { impl_->end = true; }
+
+Result<FapReadEvent> FapStreamReader::Next(FapFrame& frame) {
+  Impl& s = *impl_;
+  size_t used = 0;
+  Result<FapReadEvent> event = s.scanner.Next(std::string_view(s.buffer).substr(s.pos), s.end, used, frame);
+  s.pos += used;
+  return event;
+}
+
+bool FapStreamReader::header_read() const { return impl_->scanner.parser().header_read(); }
+const FapTrack& FapStreamReader::header() const { return impl_->scanner.parser().header().track; }
+bool FapStreamReader::headerless() const { return impl_->scanner.parser().header().headerless; }
+int64_t FapStreamReader::declared_frames() const { return impl_->scanner.parser().header().declared_frames; }
+const std::vector<std::string>& FapStreamReader::warnings() const {
+  return impl_->scanner.parser().header().warnings;
 }
 
 std::string WriteFapText(const FapTrack& track) {

@@ -2,6 +2,9 @@
 // real files and a writer of canonical version 2.1.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,8 +30,46 @@ struct FapReadResult {
   int64_t declared_frames = 0;        // nframes of the header (0 when headerless)
 };
 
+// The reader keeps at most one line of data whole (comments pass through): a line that may
+// hold data and is longer than this is an error.
+inline constexpr size_t kMaxFapLineBytes = size_t{1} << 20;
+
 Result<FapReadResult> ReadFapText(std::string_view text, const FapReadOptions& options = {});
 Result<FapReadResult> ReadFapFile(const std::string& path, FapReadOptions options = {});
+
+enum class FapReadEvent { kFrame, kNeedMoreData, kEndOfFile };
+
+// Reads .fap text as it arrives (a pipe, a socket): Push any chunks of bytes, then pull frames
+// with Next(). The parser is ReadFapText's own, so the frames, warnings and errors are exactly
+// ReadFapText's for the same bytes however they are split. A frame comes out as soon as its
+// value line has ended; memory holds only the text pushed and not yet pulled.
+class FapStreamReader {
+ public:
+  explicit FapStreamReader(FapReadOptions options = {});
+  ~FapStreamReader();
+  FapStreamReader(FapStreamReader&&) noexcept;
+  FapStreamReader& operator=(FapStreamReader&&) noexcept;
+
+  void Push(std::string_view bytes);  // ignored after PushEnd()
+  void PushEnd();
+
+  // kFrame fills `frame`; kNeedMoreData asks for Push (or PushEnd); kEndOfFile once the text
+  // has ended well (the end-of-file checks passed). An error is final: returned again on every
+  // later call.
+  Result<FapReadEvent> Next(FapFrame& frame);
+
+  // Whether the first line has been read. From then on header() holds the version, name and
+  // frame rate (never frames), and headerless() / declared_frames() are known.
+  bool header_read() const;
+  const FapTrack& header() const;
+  bool headerless() const;
+  int64_t declared_frames() const;
+  const std::vector<std::string>& warnings() const;  // so far; each names file:line
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Canonical 2.1: header, then a 68-entry mask line and a value line per frame, LF line ends.
 std::string WriteFapText(const FapTrack& track);

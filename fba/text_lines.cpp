@@ -1,5 +1,6 @@
 #include "fba/text_lines.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -51,37 +52,82 @@ int64_t Tokens::CountRemaining() const {
   return n;
 }
 
-bool Lines::NextWithComments(TextLine& line) {
-  while (pos_ < text_.size()) {
-    const size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
-    const std::string_view raw = text_.substr(start, pos_ - start);
-    if (pos_ < text_.size()) {
-      const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
-      pos_ += crlf ? 2 : 1;
+LineSplitter::Got LineSplitter::Next(std::string_view text, bool final, bool skip_comments, size_t& consumed,
+                                     TextLine& line) {
+  size_t pos = 0;
+  for (;;) {
+    consumed = pos;
+    if (pos == text.size()) {
+      if (!final) return Got::kNeedMore;
+      if (dropping_comment_) ++physical_;  // a comment dropped as it came ends with the text
+      dropping_comment_ = false;
+      return Got::kEnd;
     }
+    size_t end = pos + scanned_;
+    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+    const bool complete = final || (end < text.size() && !(text[end] == '\r' && end + 1 == text.size()));
+    const std::string_view raw = text.substr(pos, end - pos);
+    if (!complete) {
+      // The rest of this line is still to come: kept until its end arrives, unless it is a
+      // comment to skip.
+      if (dropping_comment_ || (skip_comments && StartsComment(raw))) {
+        dropping_comment_ = true;
+        scanned_ = lead_blanks_ = 0;
+        consumed = end;  // a lone CR at the end stays: it may be half of a CRLF
+        return Got::kNeedMore;
+      }
+      if (raw.size() > max_line_bytes_) {
+        too_long_line_ = physical_ + 1;
+        return Got::kTooLong;
+      }
+      scanned_ = raw.size();
+      return Got::kNeedMore;
+    }
+    pos = end;
+    if (pos < text.size()) pos += text[pos] == '\r' && pos + 1 < text.size() && text[pos + 1] == '\n' ? 2 : 1;
     ++physical_;
+    const bool dropped = dropping_comment_;
+    const bool comment = dropped || StartsComment(raw);
+    dropping_comment_ = false;
+    scanned_ = lead_blanks_ = 0;
+    if (comment && (skip_comments || dropped)) continue;
+    if (!comment && raw.size() > max_line_bytes_) {
+      too_long_line_ = physical_;
+      return Got::kTooLong;
+    }
     const std::string_view trimmed = Trim(raw);
     if (trimmed.empty()) continue;
+    consumed = pos;
     line.text = trimmed;
     line.number = physical_;
-    line.comment = trimmed.front() == '#';
+    line.comment = comment;
     line.trailing_blank = raw.back() == ' ' || raw.back() == '\t';
-    return true;
+    return Got::kLine;
   }
-  return false;
+}
+
+bool LineSplitter::StartsComment(std::string_view raw) {
+  const size_t limit = max_line_bytes_ == SIZE_MAX ? raw.size() : std::min(raw.size(), max_line_bytes_ + 1);
+  size_t i = lead_blanks_;
+  while (i < limit && IsBlank(raw[i])) ++i;
+  lead_blanks_ = i;
+  return i < limit && raw[i] == '#';
+}
+
+bool Lines::Take(TextLine& line, bool skip_comments) {
+  size_t used = 0;
+  const LineSplitter::Got got = splitter_.Next(text_.substr(pos_), true, skip_comments, used, line);
+  pos_ += used;
+  return got == LineSplitter::Got::kLine;
 }
 
 bool Lines::Next(std::string_view& line, int64_t& number) {
   TextLine next;
-  while (NextWithComments(next)) {
-    if (next.comment) continue;
-    line = next.text;
-    number = next.number;
-    last_trailing_blank_ = next.trailing_blank;
-    return true;
-  }
-  return false;
+  if (!Take(next, true)) return false;
+  line = next.text;
+  number = next.number;
+  last_trailing_blank_ = next.trailing_blank;
+  return true;
 }
 
 bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {

@@ -4,6 +4,7 @@
 // Internal to the readers; nothing here allocates per token, so memory follows the text.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -44,23 +45,57 @@ struct TextLine {
   bool trailing_blank = false;  // the line (before its line end) ends with a space or tab
 };
 
-// The lines of a text. Line ends may be LF, CRLF or a lone CR; numbering counts physical lines;
-// blank lines are always skipped.
+// Splits text into physical lines as it arrives; the one line-splitting rule of the readers.
+// Line ends may be LF, CRLF or a lone CR; numbering counts physical lines; blank lines are
+// always skipped. With `final` false more text may follow: a line is taken only once its end
+// has arrived, and a CR at the very end waits for the next byte (CRLF is one line end). Work
+// stays linear however finely the text is split: the part of a line already scanned is not
+// scanned again.
+class LineSplitter {
+ public:
+  enum class Got { kLine, kNeedMore, kEnd, kTooLong };
+
+  // Lines that may hold data and are longer than `max_line_bytes` give kTooLong (too_long_line()
+  // says which). A comment is never too long: skipped comments are dropped as they arrive, so a
+  // stream reader keeps at most one line of data. Whether a line is a comment is decided within
+  // its first max_line_bytes + 1 bytes, so the answer never depends on how the text was split.
+  explicit LineSplitter(size_t max_line_bytes = SIZE_MAX) : max_line_bytes_(max_line_bytes) {}
+
+  // `text` is the input not consumed yet; `consumed` says how much of it this call used.
+  // `skip_comments`: comment lines are not returned.
+  Got Next(std::string_view text, bool final, bool skip_comments, size_t& consumed, TextLine& line);
+  int64_t physical_lines() const { return physical_; }
+  int64_t too_long_line() const { return too_long_line_; }
+
+ private:
+  bool StartsComment(std::string_view raw);
+
+  size_t max_line_bytes_;
+  int64_t physical_ = 0;
+  int64_t too_long_line_ = 0;
+  bool dropping_comment_ = false;  // the current line is a skipped comment whose end has not arrived
+  size_t scanned_ = 0;             // bytes of the current line known to hold no line end
+  size_t lead_blanks_ = 0;         // blanks known to start the current line
+};
+
+// The lines of a whole text (a LineSplitter that has all of it).
 class Lines {
  public:
   explicit Lines(std::string_view text) : text_(text) {}
   // The next non-blank line, comments included.
-  bool NextWithComments(TextLine& line);
+  bool NextWithComments(TextLine& line) { return Take(line, false); }
   // The next meaningful line: comments are skipped too.
   bool Next(std::string_view& line, int64_t& number);
   // Whether the line last returned by Next() ended with a blank.
   bool last_had_trailing_blank() const { return last_trailing_blank_; }
-  int64_t physical_lines() const { return physical_; }
+  int64_t physical_lines() const { return splitter_.physical_lines(); }
 
  private:
+  bool Take(TextLine& line, bool skip_comments);
+
   std::string_view text_;
   size_t pos_ = 0;
-  int64_t physical_ = 0;
+  LineSplitter splitter_;
   bool last_trailing_blank_ = false;
 };
 

@@ -281,9 +281,15 @@ TEST(FapReadErrors, MaskLineTooShortOrTooLong) {
             "bad.fap:2: expected a mask line of 68 entries (0 or 1), found 70 entries");
 }
 
-TEST(FapReadErrors, MillionEntryMaskLineIsAnError) {
+TEST(FapReadErrors, HundredThousandEntryMaskLineIsAnError) {
+  const std::string error = ReadError("2.1 a 25 1\n" + Mask({3}, 100000) + "\n0 1\n");
+  EXPECT_EQ(error, "bad.fap:2: expected a mask line of 68 entries (0 or 1), found 100000 entries");
+}
+
+TEST(FapReadErrors, LineBeyondTheLimitIsAnError) {
+  // A million entries take 2 MB: past kMaxFapLineBytes, refused before it is parsed.
   const std::string error = ReadError("2.1 a 25 1\n" + Mask({3}, 1000000) + "\n0 1\n");
-  EXPECT_EQ(error, "bad.fap:2: expected a mask line of 68 entries (0 or 1), found 1000000 entries");
+  EXPECT_EQ(error, "bad.fap:2: expected a line of at most 1048576 bytes, found a longer one");
 }
 
 TEST(FapReadErrors, MaskEntryOtherThanZeroOrOne) {

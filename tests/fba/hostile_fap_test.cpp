@@ -7,28 +7,14 @@
 #include <random>
 #include <string>
 
+#include "fap_test_text.h"
 #include "fba/fap_file.h"
 
 namespace fba {
 namespace {
 
-std::string Mask(std::initializer_list<int> faps, size_t entries = kNumFaps) {
-  std::string out;
-  out.reserve(entries * 2);
-  for (size_t i = 0; i < entries; ++i) {
-    bool on = false;
-    for (int f : faps) on = on || static_cast<size_t>(f - 1) == i;
-    if (i > 0) out += ' ';
-    out += on ? '1' : '0';
-  }
-  return out;
-}
-
-FapReadOptions Named(const std::string& name) {
-  FapReadOptions o;
-  o.source_name = name;
-  return o;
-}
+using testing::Mask;
+using testing::Named;
 
 // The error of a text the reader must refuse: one line, starting with "<name>:<line>: ".
 std::string ErrorOf(const std::string& text, const std::string& expected_prefix) {
@@ -60,16 +46,21 @@ TEST(HostileFap, BillionFrameHeaderAllocatesOnlyWhatIsPresent) {
 }
 
 TEST(HostileFap, MillionEntryMaskLinesAreErrors) {
-  ErrorOf("2.1 a 25 1\n" + Mask({3}, 1000000) + "\n0 1\n", "h.fap:2: expected a mask line of 68 entries");
-  // The same count of ones (every FAP "present" a million times over).
+  // 2 MB lines: beyond kMaxFapLineBytes, refused before they are parsed.
+  ErrorOf("2.1 a 25 1\n" + Mask({3}, 1000000) + "\n0 1\n", "h.fap:2: expected a line of at most 1048576 bytes");
   std::string ones;
   for (int i = 0; i < 1000000; ++i) ones += "1 ";
+  ErrorOf("2.1 a 25 1\n" + ones + "\n0 1\n", "h.fap:2: expected a line of at most 1048576 bytes");
+  // Within the limit the count is named: 100 000 entries, the same count of ones (every FAP
+  // "present" 100 000 times over).
+  ErrorOf("2.1 a 25 1\n" + Mask({3}, 100000) + "\n0 1\n", "h.fap:2: expected a mask line of 68 entries");
+  ones.resize(200000);
   ErrorOf("2.1 a 25 1\n" + ones + "\n0 1\n", "h.fap:2: expected a mask line of 68 entries");
   // One million-character token where a mask entry should be.
   ErrorOf("2.1 a 25 1\n" + std::string(1000000, '1') + "\n0 1\n", "h.fap:2: expected mask entry 1 to be 0 or 1");
-  // A valid mask followed by a value line of a million values.
+  // A valid mask followed by a value line of 100 000 values.
   std::string values = "0";
-  for (int i = 0; i < 1000000; ++i) values += " 7";
+  for (int i = 0; i < 100000; ++i) values += " 7";
   ErrorOf("2.1 a 25 1\n" + Mask({3}) + "\n" + values + "\n", "h.fap:3: expected 1 values after frame number 0");
 }
 
@@ -111,9 +102,12 @@ TEST(HostileFap, NonFiniteAndAbsurdHeaderNumbersAreErrors) {
 }
 
 TEST(HostileFap, ControlBytesAndVeryLongLinesGiveShortOneLineErrors) {
-  // NUL bytes inside a value line, a 4 MB line of one token, and an unterminated 4 MB comment.
+  // NUL bytes inside a value line, a 4 MB line of one token (past kMaxFapLineBytes), a 1 MB
+  // token within it, and an unterminated 4 MB comment (comments have no limit).
   ErrorOf("2.1 a 25 1\n" + Mask({3}) + "\n0 1" + std::string(1, '\0') + "2\n", "h.fap:3: ");
-  ErrorOf("2.1 a 25 1\n" + Mask({3}) + "\n0 " + std::string(4u << 20, '9') + "\n", "h.fap:3: expected FAP 3");
+  ErrorOf("2.1 a 25 1\n" + Mask({3}) + "\n0 " + std::string(4u << 20, '9') + "\n",
+          "h.fap:3: expected a line of at most 1048576 bytes");
+  ErrorOf("2.1 a 25 1\n" + Mask({3}) + "\n0 " + std::string(1u << 19, '9') + "\n", "h.fap:3: expected FAP 3");
   auto comment = ReadFapText("2.1 a 25 1\n" + Mask({3}) + "\n0 1\n#" + std::string(4u << 20, 'c'), Named("h.fap"));
   ASSERT_TRUE(comment.ok()) << comment.status().message();
   EXPECT_EQ(comment->track.frames.size(), 1u);
