@@ -1,14 +1,18 @@
 // fba render: plays a FAP track (.fap, or .fba decoded on the fly) on a face model into an MP4,
-// a Y4M or a folder of PNGs. fba compare: FAP-domain error between two tracks and, with
-// --render, PSNR/SSIM of their renders and an optional side-by-side video.
+// a Y4M or a folder of PNGs; frame by frame, so `fba render - -o -` plays a pipe into a pipe.
+// fba compare: FAP-domain error between two tracks and, with --render, PSNR/SSIM of their
+// renders and an optional side-by-side video.
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
-#include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
@@ -18,11 +22,7 @@
 #include "fba/track_metrics.h"
 #include "fba/video/video_writer.h"
 #include "tools/commands.h"
-
-#if __has_include("codec/decoder.h")
-#include "codec/decoder.h"
-#define FBA_RENDER_HAS_DECODER 1
-#endif
+#include "tools/track_source.h"
 
 namespace fba::cli {
 namespace {
@@ -40,40 +40,18 @@ Size ParseSize(const std::string& text) {
   return s;
 }
 
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-FapTrack LoadTrack(const std::string& path) {
-  const std::string ext = Lower(std::filesystem::path(path).extension().string());
-  if (ext == ".fap") {
-    FapReadResult read = ValueOrThrow(ReadFapFile(path));
-    for (const std::string& w : read.warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
-    return std::move(read.track);
-  }
-  if (ext == ".fba") {
-#ifdef FBA_RENDER_HAS_DECODER
-    const std::string bytes = ValueOrThrow(ReadWholeFile(path));
-    codec::DecoderOptions options;
-    options.source_name = path;
-    codec::DecodeResult decoded = codec::DecodeStream(bytes, options);
-    for (const std::string& w : decoded.warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
-    ThrowIfError(decoded.error);
-    return std::move(decoded.track);
-#else
-    throw CliError(path + ": .fba input needs the codec, which this build does not have");
-#endif
-  }
-  throw CliError(path + ": expected a .fap or .fba file");
-}
-
-// A progress bar on stderr, only when stderr is a terminal.
+// A progress bar on stderr, only when stderr is a terminal; a frame count when the total is
+// not known (0) or is passed.
 class Progress {
  public:
-  Progress(const char* label, size_t total) : label_(label), total_(total), enabled_(isatty(2) && total > 1) {}
+  Progress(const char* label, size_t total) : label_(label), total_(total), enabled_(isatty(2) && total != 1) {}
   void Update(size_t done) {
     if (!enabled_) return;
+    if (total_ == 0 || done > total_) {
+      if (done % 25 == 0) std::fprintf(stderr, "\r%s %zu frames", label_, done);
+      last_ = 0;
+      return;
+    }
     const int percent = static_cast<int>(100 * done / total_);
     if (percent == last_) return;
     last_ = percent;
@@ -104,28 +82,67 @@ render::Renderer MakeRenderer(const std::string& model, Size size, int supersamp
 struct RenderArgs {
   std::string input, output, model = "default", size = "512x512";
   int frames = -1, supersample = 1;
+  bool realtime = false;
+};
+
+// Holds each frame back until its time (frame k at k / fps after the first), for a live
+// player downstream; a renderer that falls behind is never made to wait.
+class Pacer {
+ public:
+  void Wait(int64_t index, double fps) {
+    const auto now = std::chrono::steady_clock::now();
+    if (index == 0) start_ = now;
+    const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(static_cast<double>(index) / fps));
+    if (due > now) std::this_thread::sleep_until(due);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
 };
 
 void RunRender(const RenderArgs& args) {
   const Size size = ParseSize(args.size);
-  const FapTrack track = LoadTrack(args.input);
-  if (track.frames.empty()) throw CliError(args.input + ": the track has no frames");
-  size_t count = track.frames.size();
-  if (args.frames >= 0) count = std::min(count, static_cast<size_t>(args.frames));
-  if (count == 0) throw CliError("--frames 0: nothing to render");
+  if (args.frames == 0) throw CliError("--frames 0: nothing to render");
+  const bool to_stdout = args.output == "-";
+  if (to_stdout) {
+    if (isatty(STDOUT_FILENO))
+      throw CliError("-o -: standard output is a terminal; pipe the Y4M into a player (| ffplay -) or a file");
+    // A reader that goes away (a closed player) must end the render quietly: take the write
+    // error (EPIPE) instead of the signal.
+    std::signal(SIGPIPE, SIG_IGN);
+  }
+  TrackSource source(args.input);
   render::Renderer renderer = MakeRenderer(args.model, size, args.supersample);
-  auto writer = ValueOrThrow(video::VideoWriter::Open(args.output, size.width, size.height, track.fps));
+  const size_t limit = args.frames > 0 ? static_cast<size_t>(args.frames) : std::numeric_limits<size_t>::max();
+  const auto announced = static_cast<size_t>(source.announced_frames());
+  std::unique_ptr<video::VideoWriter> writer;
   render::FapHold hold;
   render::Image image;
-  Progress progress("rendering", count);
-  for (size_t i = 0; i < count; ++i) {
-    renderer.Render(hold.Apply(track.frames[i]), image);
-    ThrowIfError(writer->Write(image));
-    progress.Update(i + 1);
+  FapFrame frame;
+  Pacer pacer;
+  Progress progress("rendering", std::min(limit, announced));
+  size_t count = 0;
+  // Each frame is rendered and written as soon as the input completes it.
+  while (count < limit && source.Next(frame)) {
+    if (!writer) writer = ValueOrThrow(video::VideoWriter::Open(args.output, size.width, size.height, source.fps()));
+    renderer.Render(hold.Apply(frame), image);
+    if (args.realtime) pacer.Wait(static_cast<int64_t>(count), source.fps());
+    if (Status written = writer->Write(image); !written.ok()) {
+      if (writer->broken_pipe()) return;  // the player closed the pipe: done, exit 0
+      ThrowIfError(written);
+    }
+    progress.Update(++count);
   }
-  ThrowIfError(writer->Close());
-  std::printf("%s: %zu frames, %dx%d, %g fps, %s\n", args.output.c_str(), count, size.width, size.height, track.fps,
-              writer->encoder_name().c_str());
+  if (!writer) throw CliError(source.name() + ": the track has no frames");
+  if (Status closed = writer->Close(); !closed.ok()) {
+    if (writer->broken_pipe()) return;
+    ThrowIfError(closed);
+  }
+  // The summary goes to stdout, unless stdout carries the video itself.
+  std::fprintf(to_stdout ? stderr : stdout, "%s: %zu frames, %dx%d, %g fps, %s\n",
+               to_stdout ? "<stdout>" : args.output.c_str(), count, size.width, size.height, source.fps(),
+               writer->encoder_name().c_str());
 }
 
 struct CompareArgs {
@@ -148,7 +165,7 @@ void PrintFapErrors(const std::string& a, const std::string& b, const TrackError
 }
 
 void RunCompare(const CompareArgs& args) {
-  const FapTrack a = LoadTrack(args.a), b = LoadTrack(args.b);
+  const FapTrack a = ReadTrack(args.a), b = ReadTrack(args.b);
   const TrackError e = CompareTracks(a, b);
   PrintFapErrors(args.a, args.b, e);
   if (!args.render && args.output.empty()) return;
@@ -195,8 +212,11 @@ void RunCompare(const CompareArgs& args) {
 void AddRenderCommands(CLI::App& app) {
   auto render_args = std::make_shared<RenderArgs>();
   CLI::App* render = app.add_subcommand("render", "Render a FAP track (.fap or .fba) to .mp4, .y4m or a folder of PNGs");
-  render->add_option("input", render_args->input, "FAP track: .fap or .fba")->required();
-  render->add_option("-o,--output", render_args->output, "OUT.mp4, OUT.y4m, or DIR/ for PNG frames")->required();
+  render->add_option("input", render_args->input, "FAP track: .fap or .fba; '-' reads standard input (either)")
+      ->required();
+  render->add_option("-o,--output", render_args->output, "OUT.mp4, OUT.y4m, DIR/ for PNG frames, or '-' (Y4M on stdout)")
+      ->required();
+  render->add_flag("--realtime", render_args->realtime, "pace the output to the track's frame rate (live playback)");
   render->add_option("--size", render_args->size, "picture size WxH (default 512x512)");
   render->add_option("--model", render_args->model, "face model: 'default' or a Candide-3 .wfm file");
   render->add_option("--frames", render_args->frames, "render only the first N frames");

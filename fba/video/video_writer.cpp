@@ -11,8 +11,10 @@ extern "C" {
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <random>
 
@@ -185,11 +187,12 @@ class Mp4Writer final : public VideoWriter {
   bool closed_ = false;
 };
 
-// YUV4MPEG2: a text header, then "FRAME\n" and the three planes per frame.
+// YUV4MPEG2: a text header, then "FRAME\n" and the three planes per frame. On standard
+// output ("-") each frame is flushed as soon as it is written.
 class Y4mWriter final : public VideoWriter {
  public:
   ~Y4mWriter() override {
-    if (file_) std::fclose(file_);
+    if (file_ && file_ != stdout) std::fclose(file_);
     if (!closed_ && !tmp_.empty()) {
       std::error_code ec;
       fs::remove(tmp_, ec);
@@ -201,9 +204,13 @@ class Y4mWriter final : public VideoWriter {
     height_ = h;
     encoder_ = "y4m";
     if (w % 2 || h % 2) return InvalidArgument(path + ": Y4M 4:2:0 needs an even width and height");
-    tmp_ = TempPathFor(path);
-    file_ = std::fopen(tmp_.c_str(), "wb");
-    if (!file_) return IoError(path + ": cannot create the file");
+    if (path == "-") {
+      file_ = stdout;
+    } else {
+      tmp_ = TempPathFor(path);
+      file_ = std::fopen(tmp_.c_str(), "wb");
+      if (!file_) return IoError(path + ": cannot create the file");
+    }
     std::fprintf(file_, "YUV4MPEG2 W%d H%d F%d:%d Ip A1:1 C420jpeg XCOLORRANGE=LIMITED\n", w, h, rate.num, rate.den);
     return yuv_.Init(w, h);
   }
@@ -216,22 +223,29 @@ class Y4mWriter final : public VideoWriter {
       for (int y = 0; y < ph; ++y)
         if (std::fwrite(yuv->data[plane] + static_cast<ptrdiff_t>(y) * yuv->linesize[plane], 1, static_cast<size_t>(pw), file_) !=
             static_cast<size_t>(pw))
-          return IoError(path_ + ": write failed");
+          return WriteFailed();
     }
+    if (file_ == stdout && std::fflush(file_) != 0) return WriteFailed();
     ++frames_;
     return Status::Ok();
   }
   Status Close() override {
     if (closed_) return Status::Ok();
+    closed_ = true;
+    if (file_ == stdout) return std::fflush(file_) == 0 ? Status::Ok() : WriteFailed();
     const bool ok = std::fflush(file_) == 0;
     std::fclose(file_);
     file_ = nullptr;
-    closed_ = true;
     if (!ok) return IoError(path_ + ": write failed");
     return MoveIntoPlace(tmp_, path_);
   }
 
  private:
+  Status WriteFailed() {
+    broken_pipe_ = errno == EPIPE;
+    return IoError((path_ == "-" ? std::string("<stdout>") : path_) + ": write failed: " + std::strerror(errno));
+  }
+
   FILE* file_ = nullptr;
   YuvConverter yuv_;
   std::string tmp_;
@@ -273,6 +287,7 @@ Status VideoWriter::CheckFrame(const render::Image& frame) const {
 
 Result<OutputKind> OutputKindForPath(const std::string& path) {
   if (path.empty()) return InvalidArgument("output path is empty");
+  if (path == "-") return OutputKind::kY4m;
   if (path.back() == '/' || fs::is_directory(path)) return OutputKind::kPngFolder;
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

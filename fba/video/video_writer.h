@@ -15,7 +15,8 @@ namespace fba::video {
 
 enum class OutputKind { kMp4, kY4m, kPngFolder };
 
-// ".mp4" -> MP4, ".y4m" -> Y4M, a path ending in '/' or naming an existing folder -> PNGs.
+// ".mp4" -> MP4, ".y4m" -> Y4M, a path ending in '/' or naming an existing folder -> PNGs,
+// "-" -> Y4M on standard output (each frame flushed as it is written, for a pipe).
 Result<OutputKind> OutputKindForPath(const std::string& path);
 
 struct Rational {
@@ -44,11 +45,15 @@ class VideoWriter {
 
   int64_t frames_written() const { return frames_; }
   const std::string& encoder_name() const { return encoder_; }  // "libx264", "mpeg4", "y4m", "png"
+  // The last Write/Close failed because the reading end of a pipe was closed (EPIPE; with
+  // SIGPIPE ignored): the consumer has gone, and a player quitting is no error.
+  bool broken_pipe() const { return broken_pipe_; }
 
  protected:
   Status CheckFrame(const render::Image& frame) const;
   int width_ = 0, height_ = 0;
   int64_t frames_ = 0;
+  bool broken_pipe_ = false;
   std::string path_, encoder_;
 };
 
