@@ -27,6 +27,11 @@ if(FBA_SANITIZE)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Position-independent code everywhere: the Python module links the static libraries into a
+# shared object, and so may an integrator's own shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# fba_install_library(): how each library joins the installed package (README "Using the library").
+include(tools/package/fba_package.cmake)
 
 # Layering (see README "Architecture"): each directory is one library target and may
 # only link the targets named here. fba_core depends on nothing of ours.
@@ -34,6 +39,7 @@ add_subdirectory(fba)          # fba_core, fba_render, fba_video
 add_subdirectory(codec)        # fba_codec      -> fba_core
 add_subdirectory(synthesis)    # fba_synthesis  -> fba_core
 add_subdirectory(tools)        # the `fba` CLI  -> everything
+fba_write_package()            # fbaConfig.cmake, fba.pc, ... for `cmake --install`
 
 if(FBA_BUILD_TESTS)
   enable_testing()

@@ -12,3 +12,4 @@ add_library(fba_codec STATIC
   decoder.cpp
 )
 target_link_libraries(fba_codec PUBLIC fba_core)
+fba_install_library(fba_codec codec)

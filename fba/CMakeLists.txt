@@ -10,7 +10,9 @@ add_library(fba_core
   file_io.cpp
   track_metrics.cpp
 )
-target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(fba_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${FBA_INSTALL_INCLUDEDIR}>)
+fba_install_library(fba_core core)
 
 # fba_render: face models, FAP-driven deformation, software rasterizer, picture metrics.
 # Depends on fba_core only, so the codec never links it.

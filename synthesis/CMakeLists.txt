@@ -13,6 +13,7 @@ add_library(fba_synthesis STATIC
   timeline.cpp
 )
 target_link_libraries(fba_synthesis PUBLIC fba_core)
+fba_install_library(fba_synthesis synthesis)
 # Same seed, same bytes on every platform: forbid fused multiply-add contraction (clang
 # contracts by default on some targets), so every product and sum rounds as written.
 target_compile_options(fba_synthesis PRIVATE -ffp-contract=off)

@@ -8,6 +8,7 @@ file(GLOB FBA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fba ${FBA_CLI_SOURCES})
 target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fba_video CLI11::CLI11 ZLIB::ZLIB)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
+install(TARGETS fba RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # tools/data/demo.fap is compiled into the binary (`fba demo` must run from any folder);
 # the .cpp is regenerated whenever the data file changes.

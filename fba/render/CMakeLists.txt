@@ -14,5 +14,6 @@ add_library(fba_render STATIC
   renderer.cpp
 )
 target_link_libraries(fba_render PUBLIC fba_core)
+fba_install_library(fba_render render)
 # Bit-identical renders on every machine: no fused multiply-add contraction.
 target_compile_options(fba_render PRIVATE -ffp-contract=off)
