@@ -3,7 +3,8 @@
 # Non-interactive and idempotent; run as root (or with sudo available).
 set -eu
 packages="cmake g++ make pkg-config zlib1g-dev libcli11-dev libeigen3-dev libgtest-dev \
-libavcodec-dev libavformat-dev libavutil-dev libswscale-dev"
+libavcodec-dev libavformat-dev libavutil-dev libswscale-dev \
+pybind11-dev python3-dev python3-numpy python3-pytest"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
