@@ -16,7 +16,18 @@ if(FBA_PYTEST_SKIP)
   return()
 endif()
 
+set(FBA_PYTEST_ENV PYTHONPATH=${FBA_PYTHON_MODULE_DIR} PYTHONDONTWRITEBYTECODE=1 FBA_CLI=$<TARGET_FILE:fba>
+    FBA_SOURCE_DIR=${PROJECT_SOURCE_DIR} FBA_SHARED_DIR=${FBA_SHARED_DIR})
+if(FBA_SANITIZE)
+  # The interpreter is not instrumented: ASan's runtime must be loaded first, with the C++
+  # runtime whose __cxa_throw it intercepts (the interpreter does not link libstdc++); what
+  # CPython leaves allocated at exit is not ours to report.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE libasan
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE libstdcxx
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND FBA_PYTEST_ENV "LD_PRELOAD=${libasan}:${libstdcxx}" ASAN_OPTIONS=detect_leaks=0)
+endif()
 add_test(NAME python.pytest
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "PYTHONPATH=${FBA_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;FBA_CLI=$<TARGET_FILE:fba>;FBA_SOURCE_DIR=${PROJECT_SOURCE_DIR};FBA_SHARED_DIR=${FBA_SHARED_DIR}")
+set_tests_properties(python.pytest PROPERTIES TIMEOUT 300 ENVIRONMENT "${FBA_PYTEST_ENV}")

@@ -14,6 +14,13 @@ if(NOT FBA_PYTHON)
   fba_skip_python("FBA_PYTHON=OFF")
   return()
 endif()
+# A sanitizer build's module needs the ASan runtime loaded before the (uninstrumented)
+# interpreter starts: tests/python preloads GCC's shared libasan. Clang links its runtime into
+# executables only, so there the module could not be imported.
+if(FBA_SANITIZE AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  fba_skip_python("a sanitizer build with ${CMAKE_CXX_COMPILER_ID}: the module could not load its ASan runtime")
+  return()
+endif()
 
 # The interpreter: -DPython3_EXECUTABLE=/path/to/python3 chooses it. Otherwise the first of
 # python3 on PATH and /usr/bin/python3 that imports numpy: a pyenv or virtualenv python3 first on
