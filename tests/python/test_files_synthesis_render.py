@@ -18,6 +18,23 @@ def test_synthesize_writes_the_cli_bytes(tmp_path):
     assert mine.read_bytes() == cli.read_bytes()
 
 
+@pytest.mark.parametrize("flags,options", [
+    (["--emotion", "surprise", "--lower-lip", "physical"], {"emotion": "surprise", "lower_lip": "physical"}),
+    (["--angle", "100", "--activation", "4.5", "--angles", "grid"], {"angle": 100, "activation": 4.5, "angles": "grid"}),
+])
+def test_synthesize_options_as_the_cli_reads_them(tmp_path, flags, options):
+    cli = tmp_path / "cli.fap"
+    run_cli("synth", *flags, "--duration", "1.2", "-o", cli)
+    mine = tmp_path / "mine.fap"
+    fba.write_fap(fba.synthesize(duration=1.2, **options), mine)
+    assert mine.read_bytes() == cli.read_bytes()
+    # ... and the option changes the track.
+    plain = {k: v for k, v in options.items() if k in ("emotion", "angle", "activation")}
+    default = tmp_path / "default.fap"
+    fba.write_fap(fba.synthesize(duration=1.2, **plain), default)
+    assert default.read_bytes() != cli.read_bytes()
+
+
 def test_synthesize_a_timeline_as_the_cli_does(tmp_path):
     timeline = SOURCE_DIR / "synthesis" / "examples" / "mixed.timeline"
     cli = tmp_path / "cli.fap"

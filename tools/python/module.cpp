@@ -151,7 +151,8 @@ class PyDecoder {
 
 PyTrack Synthesize(std::optional<std::string> emotion, std::optional<double> activation, std::optional<double> angle,
                    double intensity, double duration, double fps, uint64_t seed, bool blinks,
-                   std::optional<std::string> timeline_text, const std::string& fap2) {
+                   std::optional<std::string> timeline_text, const std::string& fap2, const std::string& angles,
+                   const std::string& lower_lip) {
   namespace syn = fba::synthesis;
   const int modes = emotion.has_value() + angle.has_value() + timeline_text.has_value();
   if (modes != 1) throw py::value_error("synthesize: give exactly one of emotion=, angle= or timeline=");
@@ -168,7 +169,15 @@ PyTrack Synthesize(std::optional<std::string> emotion, std::optional<double> act
     request.activation = activation;
     timeline = syn::SingleEmotionTimeline(request, duration, intensity);
   }
+  if (angles != "whissell" && angles != "grid")
+    throw py::value_error("angles: expected 'whissell' or 'grid', got '" + angles + "'");
+  if (lower_lip != "printed" && lower_lip != "physical")
+    throw py::value_error("lower_lip: expected 'printed' or 'physical', got '" + lower_lip + "'");
+  const syn::ProfileSet profiles(lower_lip == "physical" ? syn::LowerLipReading::kPhysical
+                                                         : syn::LowerLipReading::kAsPrinted);
   syn::SynthOptions options;
+  options.profiles = &profiles;
+  options.angles = angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
   options.fps = fps;
   options.seed = seed;
   options.blinks = blinks;
@@ -327,7 +336,7 @@ else on the next call (after the good frames were returned).
   m.def("synthesize", &Synthesize, py::arg("emotion") = py::none(), py::kw_only(), py::arg("activation") = py::none(),
         py::arg("angle") = py::none(), py::arg("intensity") = 1.0, py::arg("duration") = 4.0, py::arg("fps") = 25.0,
         py::arg("seed") = 1, py::arg("blinks") = false, py::arg("timeline") = py::none(), py::arg("fap2") = "off",
-        R"doc(
+        py::arg("angles") = "whissell", py::arg("lower_lip") = "printed", R"doc(
 An expressive track after Raouzaiou, Tsapatsoulis and Kollias: the same track as
 `fba synth --emotion E [--activation A] --duration D --fps F --seed S`. Give one of:
 
@@ -337,8 +346,9 @@ An expressive track after Raouzaiou, Tsapatsoulis and Kollias: the same track as
   angle     a bare angle on the emotion wheel, in degrees.
   timeline  the text of a keyframe timeline (synthesis/README.md); duration comes from it.
 
-fap2 is 'off' (low-level FAPs), 'only' (the expression FAP 2 instead) or 'also'. The same
-arguments and seed give the same track on every platform.
+fap2 is 'off' (low-level FAPs), 'only' (the expression FAP 2 instead) or 'also'; angles and
+lower_lip are `fba synth --angles` (whissell or grid) and `--lower-lip` (printed or physical).
+The same arguments and seed give the same track on every platform.
 )doc");
 
   m.def("render", &Render, py::arg("track"), py::arg("size") = std::pair<int, int>(256, 256), py::kw_only(),
