@@ -16,12 +16,13 @@ namespace {
 
 std::string ErrnoText() { return std::strerror(errno); }
 
-Status WriteAllToFd(int fd, std::string_view bytes, const std::string& what) {
+Status WriteAllToFd(int fd, std::string_view bytes, const std::string& what, bool* broken_pipe = nullptr) {
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
+      if (broken_pipe != nullptr) *broken_pipe = errno == EPIPE;
       return IoError(what + ": write failed: " + ErrnoText());
     }
     done += static_cast<size_t>(n);
@@ -113,7 +114,8 @@ Result<OutputFile> OutputFile::Open(const std::string& path) {
 }
 
 OutputFile::OutputFile(OutputFile&& other) noexcept
-    : target_(std::move(other.target_)), fd_(std::exchange(other.fd_, -1)), owns_fd_(std::exchange(other.owns_fd_, false)) {
+    : target_(std::move(other.target_)), fd_(std::exchange(other.fd_, -1)), owns_fd_(std::exchange(other.owns_fd_, false)),
+      broken_pipe_(other.broken_pipe_) {
   other.target_.replace = false;
 }
 
@@ -125,6 +127,7 @@ OutputFile& OutputFile::operator=(OutputFile&& other) noexcept {
     other.target_.replace = false;
     fd_ = std::exchange(other.fd_, -1);
     owns_fd_ = std::exchange(other.owns_fd_, false);
+    broken_pipe_ = other.broken_pipe_;
   }
   return *this;
 }
@@ -142,7 +145,7 @@ void OutputFile::Close() {
 
 Status OutputFile::Write(std::string_view bytes) {
   if (fd_ < 0) return InvalidArgument(target_.path + ": output already closed");
-  return WriteAllToFd(fd_, bytes, target_.path == "-" ? "<stdout>" : target_.path);
+  return WriteAllToFd(fd_, bytes, target_.path == "-" ? "<stdout>" : target_.path, &broken_pipe_);
 }
 
 Status OutputFile::Commit() {
