@@ -10,7 +10,9 @@ add_library(fba_core
   file_io.cpp
   track_metrics.cpp
 )
-target_include_directories(fba_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(fba_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${FBA_INSTALL_INCLUDEDIR}>)
+fba_install_library(fba_core core)
 
 # fba_render: face models, FAP-driven deformation, software rasterizer, picture metrics.
 # Depends on fba_core only, so the codec never links it.
@@ -21,3 +23,6 @@ add_subdirectory(body)
 add_subdirectory(body_render)
 # fba_video: writes rendered frames as MP4 / Y4M / PNG through FFmpeg's libraries.
 add_subdirectory(video)
+# fba_analysis: feature-point tracks to FAP tracks (Table 2 features, model fit). Links
+# fba_core, fba_render and Eigen.
+add_subdirectory(analysis)

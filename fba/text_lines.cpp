@@ -1,5 +1,6 @@
 #include "fba/text_lines.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -51,37 +52,82 @@ int64_t Tokens::CountRemaining() const {
   return n;
 }
 
-bool Lines::NextWithComments(TextLine& line) {
-  while (pos_ < text_.size()) {
-    const size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
-    const std::string_view raw = text_.substr(start, pos_ - start);
-    if (pos_ < text_.size()) {
-      const bool crlf = text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n';
-      pos_ += crlf ? 2 : 1;
+LineSplitter::Got LineSplitter::Next(std::string_view text, bool final, bool skip_comments, size_t& consumed,
+                                     TextLine& line) {
+  size_t pos = 0;
+  for (;;) {
+    consumed = pos;
+    if (pos == text.size()) {
+      if (!final) return Got::kNeedMore;
+      if (dropping_comment_) ++physical_;  // a comment dropped as it came ends with the text
+      dropping_comment_ = false;
+      return Got::kEnd;
     }
+    size_t end = pos + scanned_;
+    while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+    const bool complete = final || (end < text.size() && !(text[end] == '\r' && end + 1 == text.size()));
+    const std::string_view raw = text.substr(pos, end - pos);
+    if (!complete) {
+      // The rest of this line is still to come: kept until its end arrives, unless it is a
+      // comment to skip.
+      if (dropping_comment_ || (skip_comments && StartsComment(raw))) {
+        dropping_comment_ = true;
+        scanned_ = lead_blanks_ = 0;
+        consumed = end;  // a lone CR at the end stays: it may be half of a CRLF
+        return Got::kNeedMore;
+      }
+      if (raw.size() > max_line_bytes_) {
+        too_long_line_ = physical_ + 1;
+        return Got::kTooLong;
+      }
+      scanned_ = raw.size();
+      return Got::kNeedMore;
+    }
+    pos = end;
+    if (pos < text.size()) pos += text[pos] == '\r' && pos + 1 < text.size() && text[pos + 1] == '\n' ? 2 : 1;
     ++physical_;
+    const bool dropped = dropping_comment_;
+    const bool comment = dropped || StartsComment(raw);
+    dropping_comment_ = false;
+    scanned_ = lead_blanks_ = 0;
+    if (comment && (skip_comments || dropped)) continue;
+    if (!comment && raw.size() > max_line_bytes_) {
+      too_long_line_ = physical_;
+      return Got::kTooLong;
+    }
     const std::string_view trimmed = Trim(raw);
     if (trimmed.empty()) continue;
+    consumed = pos;
     line.text = trimmed;
     line.number = physical_;
-    line.comment = trimmed.front() == '#';
+    line.comment = comment;
     line.trailing_blank = raw.back() == ' ' || raw.back() == '\t';
-    return true;
+    return Got::kLine;
   }
-  return false;
+}
+
+bool LineSplitter::StartsComment(std::string_view raw) {
+  const size_t limit = max_line_bytes_ == SIZE_MAX ? raw.size() : std::min(raw.size(), max_line_bytes_ + 1);
+  size_t i = lead_blanks_;
+  while (i < limit && IsBlank(raw[i])) ++i;
+  lead_blanks_ = i;
+  return i < limit && raw[i] == '#';
+}
+
+bool Lines::Take(TextLine& line, bool skip_comments) {
+  size_t used = 0;
+  const LineSplitter::Got got = splitter_.Next(text_.substr(pos_), true, skip_comments, used, line);
+  pos_ += used;
+  return got == LineSplitter::Got::kLine;
 }
 
 bool Lines::Next(std::string_view& line, int64_t& number) {
   TextLine next;
-  while (NextWithComments(next)) {
-    if (next.comment) continue;
-    line = next.text;
-    number = next.number;
-    last_trailing_blank_ = next.trailing_blank;
-    return true;
-  }
-  return false;
+  if (!Take(next, true)) return false;
+  line = next.text;
+  number = next.number;
+  last_trailing_blank_ = next.trailing_blank;
+  return true;
 }
 
 bool ParseInt64(std::string_view token, int64_t& value, bool& out_of_range) {
@@ -175,6 +221,49 @@ std::string ShortestDouble(double value) {
   std::array<char, 32> buf{};
   const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
   return std::string(buf.data(), end);
+}
+
+bool CsvFields::Next(std::string_view& field) {
+  if (done_) return false;
+  size_t start = 0;
+  while (start < rest_.size() && IsBlank(rest_[start])) ++start;
+  size_t end = start;
+  if (start < rest_.size() && rest_[start] == '"') {
+    // A quoted field runs to the closing quote that is not doubled.
+    end = start + 1;
+    while (end < rest_.size()) {
+      if (rest_[end] == '"') {
+        if (end + 1 < rest_.size() && rest_[end + 1] == '"') {
+          end += 2;
+          continue;
+        }
+        break;
+      }
+      ++end;
+    }
+    const size_t close = end;
+    size_t comma = close < rest_.size() ? close + 1 : close;
+    while (comma < rest_.size() && rest_[comma] != ',') ++comma;
+    // Text between the closing quote and the comma stays part of the field (and is then not
+    // a quoted field at all); only a clean "..." loses its quotes.
+    const std::string_view after = Trim(rest_.substr(std::min(close + 1, rest_.size()),
+                                                     comma - std::min(close + 1, rest_.size())));
+    if (close < rest_.size() && after.empty()) {
+      field = rest_.substr(start + 1, close - start - 1);
+    } else {
+      field = Trim(rest_.substr(start, comma - start));
+    }
+    end = comma;
+  } else {
+    while (end < rest_.size() && rest_[end] != ',') ++end;
+    field = Trim(rest_.substr(start, end - start));
+  }
+  if (end >= rest_.size()) {
+    done_ = true;
+  } else {
+    rest_.remove_prefix(end + 1);
+  }
+  return true;
 }
 
 }  // namespace fba::text

@@ -11,5 +11,6 @@ add_library(fba_body STATIC
   rotation.cpp
 )
 target_link_libraries(fba_body PUBLIC fba_core Eigen3::Eigen)
+fba_install_library(fba_body body DEPENDS Eigen3)
 # Bit-identical poses (and so renders) on every machine: no fused multiply-add contraction.
 target_compile_options(fba_body PRIVATE -ffp-contract=off)

@@ -5,5 +5,6 @@ add_library(fba_body_render STATIC
   body_renderer.cpp
 )
 target_link_libraries(fba_body_render PUBLIC fba_render fba_body)
+fba_install_library(fba_body_render body_render DEPENDS Eigen3)
 # Bit-identical renders on every machine: no fused multiply-add contraction.
 target_compile_options(fba_body_render PRIVATE -ffp-contract=off)

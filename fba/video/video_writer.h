@@ -1,7 +1,8 @@
 // Writes rendered frames as a video: MP4 (H.264 through libx264 when FFmpeg has it, else
 // MPEG-4 Part 2; yuv420p), Y4M (raw yuv420p), or a folder of numbered PNG frames. The output is
-// chosen by the path. Files are written under a temporary name and renamed on Close(), so a
-// failure never leaves a half-written video.
+// chosen by the path. A regular file is written under a temporary name and renamed on Close(),
+// so a failure never leaves a half-written video; a FIFO, a device or a symlink is written in
+// place (fba/file_io.h), an MP4 there as fragmented MP4, which needs no seeking.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,8 @@ namespace fba::video {
 
 enum class OutputKind { kMp4, kY4m, kPngFolder };
 
-// ".mp4" -> MP4, ".y4m" -> Y4M, a path ending in '/' or naming an existing folder -> PNGs.
+// ".mp4" -> MP4, ".y4m" -> Y4M, a path ending in '/' or naming an existing folder -> PNGs,
+// "-" -> Y4M on standard output (each frame flushed as it is written, for a pipe).
 Result<OutputKind> OutputKindForPath(const std::string& path);
 
 struct Rational {
@@ -44,11 +46,15 @@ class VideoWriter {
 
   int64_t frames_written() const { return frames_; }
   const std::string& encoder_name() const { return encoder_; }  // "libx264", "mpeg4", "y4m", "png"
+  // The last Write/Close failed because the reading end of a pipe was closed (EPIPE; with
+  // SIGPIPE ignored): the consumer has gone, and a player quitting is no error.
+  bool broken_pipe() const { return broken_pipe_; }
 
  protected:
   Status CheckFrame(const render::Image& frame) const;
   int width_ = 0, height_ = 0;
   int64_t frames_ = 0;
+  bool broken_pipe_ = false;
   std::string path_, encoder_;
 };
 
