@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "fba/render/renderer.h"
+
 namespace fba::render {
 namespace {
 
@@ -108,9 +110,9 @@ Camera FramingBodyCamera(const Box3& input, double aspect) {
 
 Result<BodyRenderer> BodyRenderer::Create(const body::Humanoid& humanoid, const Camera& camera, BodyRenderOptions options,
                                           std::optional<FaceModel> face) {
-  if (options.width < 1 || options.height < 1 || options.width > 8192 || options.height > 8192)
+  if (options.width < 1 || options.height < 1 || options.width > kMaxImageSide || options.height > kMaxImageSide)
     return InvalidArgument("render size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
-                           ": each side must be 1..8192");
+                           ": each side must be 1.." + std::to_string(kMaxImageSide));
   if (options.supersample < 1 || options.supersample > 4)
     return InvalidArgument("supersample " + std::to_string(options.supersample) + ": expected 1..4");
   if (!(camera.fov_y_degrees > 1 && camera.fov_y_degrees < 170)) return InvalidArgument("camera field of view must be 1..170 degrees");
@@ -202,6 +204,13 @@ void BodyRenderer::Render(const body::BodyAngles& angles, const FapValues* face_
 void BodyRenderer::Rasterize(Image& target) {
   raster_.Begin(target, background_);
   for (const auto& t : triangles_) raster_.Draw(screen_[t[0]], screen_[t[1]], screen_[t[2]]);
+}
+
+void FigurePlayer::Render(const FapFrame* face, const BapFrame* body, Image& out) {
+  if (face) face_hold_.Apply(*face);
+  if (body) body_hold_.Apply(*body);
+  const FapValues values = EffectiveFapValues(face_hold_.current());
+  renderer_.Render(body::AnglesOfFrame(units_, body_hold_.current()), &values, out);
 }
 
 }  // namespace fba::render

@@ -14,6 +14,7 @@
 #include "fba/body_render/body_mesh.h"
 #include "fba/fap_track.h"
 #include "fba/render/deform.h"
+#include "fba/render/face_shapes.h"
 #include "fba/render/face_model.h"
 #include "fba/render/image.h"
 #include "fba/render/shading.h"
@@ -88,6 +89,26 @@ class BodyRenderer {
   std::vector<ColorF> colors_;
   std::vector<ScreenVertex> screen_;
   Rasterizer raster_;
+};
+
+// Plays the frames of a figure, face and body, the way an MPEG-4 player shows them: each part
+// holds its absent values (FapHold, BapHold), a part without data so far is neutral (the rest
+// pose). The one entry point for every source: a .bap with a .fap beside it (fba render --face)
+// and, once streams carry body planes, each decoded frame of an .fba with its optional body.
+class FigurePlayer {
+ public:
+  // `body_angle_unit`: the unit of the body frames' rotations (BapTrack::angle_unit).
+  FigurePlayer(BodyRenderer& renderer, BapAngleUnit body_angle_unit) : renderer_(renderer) { units_.angle_unit = body_angle_unit; }
+
+  // `face`: this picture's face frame, or nullptr (the last one holds); `body`: its body frame,
+  // or nullptr (the last one holds).
+  void Render(const FapFrame* face, const BapFrame* body, Image& out);
+
+ private:
+  BodyRenderer& renderer_;
+  BapTrack units_;  // no frames: carries the angle unit for body::AnglesOfFrame
+  FapHold face_hold_;
+  body::BapHold body_hold_;
 };
 
 }  // namespace fba::render
