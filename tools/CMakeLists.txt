@@ -6,7 +6,8 @@ find_package(ZLIB REQUIRED)  # bench baseline: the .fap text through zlib level 
 
 file(GLOB FBA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fba ${FBA_CLI_SOURCES})
-target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fba_video fba_analysis CLI11::CLI11 ZLIB::ZLIB)
+target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fba_video fba_analysis fba_body fba_body_render
+                      CLI11::CLI11 ZLIB::ZLIB)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
 install(TARGETS fba RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -2,17 +2,12 @@
 // a Y4M or a folder of PNGs; frame by frame, so `fba render - -o -` plays a pipe into a pipe.
 // fba compare: FAP-domain error between two tracks and, with --render, PSNR/SSIM of their
 // renders and an optional side-by-side video.
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "fba/analysis/landmark_csv.h"
 #include "fba/fap_file.h"
@@ -22,55 +17,13 @@
 #include "fba/render/renderer.h"
 #include "fba/track_metrics.h"
 #include "fba/video/video_writer.h"
+#include "tools/body_commands.h"
 #include "tools/commands.h"
+#include "tools/render_common.h"
 #include "tools/track_source.h"
 
 namespace fba::cli {
 namespace {
-
-struct Size {
-  int width = 512, height = 512;
-};
-
-Size ParseSize(const std::string& text) {
-  Size s;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &s.width, &x, &s.height, &extra) != 3 || (x != 'x' && x != 'X') ||
-      s.width < 1 || s.height < 1 || s.width > render::kMaxImageSide || s.height > render::kMaxImageSide)
-    throw CliError("--size '" + text + "': expected WxH with each side 1.." + std::to_string(render::kMaxImageSide));
-  return s;
-}
-
-// A progress bar on stderr, only when stderr is a terminal; a frame count when the total is
-// not known (0) or is passed.
-class Progress {
- public:
-  Progress(const char* label, size_t total) : label_(label), total_(total), enabled_(isatty(2) && total != 1) {}
-  void Update(size_t done) {
-    if (!enabled_) return;
-    if (total_ == 0 || done > total_) {
-      if (done % 25 == 0) std::fprintf(stderr, "\r%s %zu frames", label_, done);
-      last_ = 0;
-      return;
-    }
-    const int percent = static_cast<int>(100 * done / total_);
-    if (percent == last_) return;
-    last_ = percent;
-    const int filled = percent * 30 / 100;
-    std::fprintf(stderr, "\r%s [%.*s%.*s] %3d%% %zu/%zu", label_, filled, "##############################", 30 - filled,
-                 "..............................", percent, done, total_);
-    std::fflush(stderr);
-  }
-  ~Progress() {
-    if (enabled_ && last_ >= 0) std::fprintf(stderr, "\n");
-  }
-
- private:
-  const char* label_;
-  size_t total_;
-  bool enabled_;
-  int last_ = -1;
-};
 
 render::Renderer MakeRenderer(const std::string& model, Size size, int supersample) {
   render::RenderOptions options;
@@ -100,35 +53,14 @@ struct RenderArgs {
   std::string input, output, model = "default", size = "512x512";
   int frames = -1, supersample = 1;
   bool realtime = false;
-};
-
-// Holds each frame back until its time (frame k at k / fps after the first), for a live
-// player downstream; a renderer that falls behind is never made to wait.
-class Pacer {
- public:
-  void Wait(int64_t index, double fps) {
-    const auto now = std::chrono::steady_clock::now();
-    if (index == 0) start_ = now;
-    const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(static_cast<double>(index) / fps));
-    if (due > now) std::this_thread::sleep_until(due);
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_;
+  BodyCliOptions body;
 };
 
 void RunRender(const RenderArgs& args) {
   const Size size = ParseSize(args.size);
   if (args.frames == 0) throw CliError("--frames 0: nothing to render");
   const bool to_stdout = args.output == "-";
-  if (to_stdout) {
-    if (isatty(STDOUT_FILENO))
-      throw CliError("-o -: standard output is a terminal; pipe the Y4M into a player (| ffplay -) or a file");
-    // A reader that goes away (a closed player) must end the render quietly: take the write
-    // error (EPIPE) instead of the signal.
-    std::signal(SIGPIPE, SIG_IGN);
-  }
+  if (to_stdout) PrepareVideoOnStdout();
   TrackSource source(args.input);
   render::Renderer renderer = MakeRenderer(args.model, size, args.supersample);
   const size_t limit = args.frames > 0 ? static_cast<size_t>(args.frames) : std::numeric_limits<size_t>::max();
@@ -171,6 +103,7 @@ void RunRender(const RenderArgs& args) {
 struct CompareArgs {
   std::string a, b, output, model = "default", size = "256x256";
   bool render = false, per_frame = false;
+  BodyCliOptions body;
 };
 
 void PrintFapErrors(const std::string& a, const std::string& b, const TrackError& e) {
@@ -201,17 +134,14 @@ void RunCompare(const CompareArgs& args) {
     writer = ValueOrThrow(video::VideoWriter::Open(args.output, 3 * size.width, size.height, a.fps));
   render::FapHold hold_a, hold_b;
   render::Image ia, ib;
-  double mse_sum = 0, min_psnr = INFINITY, ssim_sum = 0, min_ssim = 1, vertex_max = 0, vertex_sq = 0;
+  PictureComparison pictures;
+  double vertex_max = 0, vertex_sq = 0;
   Progress progress("comparing", count);
   for (size_t i = 0; i < count; ++i) {
     ra.Render(hold_a.Apply(a.frames[i]), ia);
     rb.Render(hold_b.Apply(b.frames[i]), ib);
-    const double psnr = ValueOrThrow(render::Psnr(ia, ib)), ssim = ValueOrThrow(render::Ssim(ia, ib));
+    const auto [psnr, ssim] = pictures.Add(ia, ib);
     const render::VertexError ve = ValueOrThrow(render::VertexDisplacement(ra.posed_positions(), rb.posed_positions()));
-    mse_sum += std::isinf(psnr) ? 0.0 : 255.0 * 255.0 / std::pow(10.0, psnr / 10.0);
-    min_psnr = std::min(min_psnr, psnr);
-    ssim_sum += ssim;
-    min_ssim = std::min(min_ssim, ssim);
     vertex_max = std::max(vertex_max, ve.max);
     vertex_sq += ve.rms * ve.rms;
     if (args.per_frame)
@@ -220,11 +150,7 @@ void RunCompare(const CompareArgs& args) {
     progress.Update(i + 1);
   }
   if (writer) ThrowIfError(writer->Close());
-  const double mean_mse = mse_sum / static_cast<double>(count);
-  const double mean_psnr = mean_mse == 0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / mean_mse);
-  std::printf("psnr (luma, %dx%d): mean %s dB (from the mean MSE), min %s dB\n", size.width, size.height,
-              render::FormatPsnr(mean_psnr).c_str(), render::FormatPsnr(min_psnr).c_str());
-  std::printf("ssim (luma, 8x8 windows): mean %.6f, min %.6f\n", ssim_sum / static_cast<double>(count), min_ssim);
+  pictures.Print(size);
   std::printf("vertex error (model units): max %.6f, rms %.6f\n", vertex_max,
               std::sqrt(vertex_sq / static_cast<double>(count)));
   if (writer) std::printf("%s: %zu side-by-side frames (a | b | difference)\n", args.output.c_str(), count);
@@ -234,8 +160,8 @@ void RunCompare(const CompareArgs& args) {
 
 void AddRenderCommands(CLI::App& app) {
   auto render_args = std::make_shared<RenderArgs>();
-  CLI::App* render = app.add_subcommand("render", "Render a FAP track (.fap or .fba) to .mp4, .y4m or a folder of PNGs");
-  render->add_option("input", render_args->input, "FAP track: .fap or .fba; '-' reads standard input (either)")
+  CLI::App* render = app.add_subcommand("render", "Render a FAP or BAP track (.fap, .fba, .bap, .bvh) to .mp4, .y4m or a folder of PNGs");
+  render->add_option("input", render_args->input, "track: .fap or .fba, '-' (standard input, either), or a body: .bap or .bvh")
       ->required();
   render->add_option("-o,--output", render_args->output, "OUT.mp4, OUT.y4m, DIR/ for PNG frames, or '-' (Y4M on stdout)")
       ->required();
@@ -246,18 +172,30 @@ void AddRenderCommands(CLI::App& app) {
   render->add_option("--supersample", render_args->supersample, "anti-aliasing: K x K samples per pixel (1..4)");
   render->add_option("--points-out", render_args->points_out,
                      "also write the posed feature points (model units and pixels) as a points CSV");
-  render->callback([render_args] { RunRender(*render_args); });
+  AddBodyOptions(render, render_args->body, true);
+  render->callback([render_args] {
+    const RenderArgs& a = *render_args;
+    if (!IsBodyInput(a.input)) return RunRender(a);
+    if (!a.points_out.empty()) throw CliError("--points-out: feature points are a face's; " + a.input + " is a body track");
+    RunBodyRender({a.input, a.output, a.model, a.size, a.frames, a.supersample, a.realtime}, a.body);
+  });
 
   auto compare_args = std::make_shared<CompareArgs>();
-  CLI::App* compare = app.add_subcommand("compare", "FAP-domain error between two tracks; with --render, PSNR/SSIM");
-  compare->add_option("a", compare_args->a, "reference track (.fap or .fba)")->required();
-  compare->add_option("b", compare_args->b, "track to compare (.fap or .fba)")->required();
+  CLI::App* compare = app.add_subcommand("compare", "Error between two face or two body tracks; with --render, PSNR/SSIM");
+  compare->add_option("a", compare_args->a, "reference track (.fap or .fba; a body: .bap or .bvh)")->required();
+  compare->add_option("b", compare_args->b, "track to compare (.fap or .fba; a body: .bap or .bvh)")->required();
   compare->add_flag("--render", compare_args->render, "also render both and report PSNR, SSIM and vertex error");
   compare->add_option("-o,--output", compare_args->output, "write a side-by-side video (a | b | difference)");
   compare->add_option("--size", compare_args->size, "render size WxH (default 256x256)");
   compare->add_option("--model", compare_args->model, "face model: 'default' or a Candide-3 .wfm file");
   compare->add_flag("--per-frame", compare_args->per_frame, "print PSNR/SSIM for every frame");
-  compare->callback([compare_args] { RunCompare(*compare_args); });
+  AddBodyOptions(compare, compare_args->body, false);
+  compare->callback([compare_args] {
+    const CompareArgs& a = *compare_args;
+    if (IsBodyInput(a.a) != IsBodyInput(a.b)) throw CliError("compare: " + a.a + " and " + a.b + " are not both face or both body tracks");
+    if (!IsBodyInput(a.a)) return RunCompare(a);
+    RunBodyCompare({a.a, a.b, a.output, a.size, a.render, a.per_frame}, a.body);
+  });
 }
 
 }  // namespace fba::cli

@@ -33,6 +33,7 @@ void AddBenchCommand(CLI::App& app);       // bench
 void AddDemoCommand(CLI::App& app);        // demo
 void AddRecognizeCommand(CLI::App& app);   // recognize
 void AddAnalyzeCommand(CLI::App& app);     // analyze
+void AddConvertCommand(CLI::App& app);     // convert (BVH <-> BAP)
 
 // `fba info FILE.fba`: implemented beside the codec commands.
 void PrintStreamInfo(const std::string& path);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   fba::cli::AddDemoCommand(app);
   fba::cli::AddRecognizeCommand(app);
   fba::cli::AddAnalyzeCommand(app);
+  fba::cli::AddConvertCommand(app);
 
   try {
     app.parse(argc, argv);
