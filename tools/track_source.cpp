@@ -67,24 +67,35 @@ class FapTextReader final : public TrackSource::Reader {
   size_t printed_ = 0;
 };
 
+// The stream's planes become frames as `fba decode` writes them (codec::TrackBuilder): the
+// frame slots skip_frames skips repeat the held frame, so the picture keeps the stream's time.
 class BitstreamReader final : public TrackSource::Reader {
  public:
-  explicit BitstreamReader(const std::string& name) : decoder_(Options(name)) {}
+  explicit BitstreamReader(const std::string& name) : name_(name), decoder_(Options(name)) {}
   void Push(std::string_view bytes) override { decoder_.Push(bytes); }
   void PushEnd() override { decoder_.PushEnd(); }
   Event Next(FapFrame& frame) override {
-    auto event = decoder_.Next(decoded_);
-    PrintNewWarnings(decoder_.warnings(), printed_);
-    switch (ValueOrThrow(std::move(event))) {
-      case codec::DecodeEvent::kFrame:
-        if (!have_fps_) fps_ = decoded_.plane.frame_rate;
-        have_fps_ = true;
-        frame = codec::FrameForOutput(decoded_);
-        return Event::kFrame;
-      case codec::DecodeEvent::kNeedMoreData: return Event::kNeedMoreData;
-      case codec::DecodeEvent::kEndOfStream: return Event::kEnd;
+    while (next_ == ready_.size()) {
+      ready_.clear();
+      next_ = 0;
+      if (ended_) return Event::kEnd;
+      auto event = decoder_.Next(decoded_);
+      PrintNewWarnings(decoder_.warnings(), printed_);
+      switch (ValueOrThrow(std::move(event))) {
+        case codec::DecodeEvent::kFrame:
+          if (!have_fps_) fps_ = decoded_.plane.frame_rate;
+          have_fps_ = true;
+          ThrowIfError(builder_.Add(decoded_, ready_, name_));
+          break;
+        case codec::DecodeEvent::kNeedMoreData: return Event::kNeedMoreData;
+        case codec::DecodeEvent::kEndOfStream:
+          ThrowIfError(builder_.Finish(decoder_.frame_slots(), ready_, name_));
+          ended_ = true;
+          break;
+      }
     }
-    return Event::kEnd;
+    frame = ready_[next_++];
+    return Event::kFrame;
   }
   double fps() const override { return fps_; }
 
@@ -94,8 +105,13 @@ class BitstreamReader final : public TrackSource::Reader {
     options.source_name = name;
     return options;
   }
+  std::string name_;
   codec::StreamDecoder decoder_;
   codec::DecodedFrame decoded_;
+  codec::TrackBuilder builder_;
+  std::vector<FapFrame> ready_;  // frames of the last plane (and the slots skipped before it)
+  size_t next_ = 0;
+  bool ended_ = false;
   double fps_ = codec::kDefaultStreamFrameRate;
   bool have_fps_ = false;
   size_t printed_ = 0;

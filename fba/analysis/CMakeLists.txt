@@ -12,5 +12,6 @@ add_library(fba_analysis STATIC
   point_track.cpp
   table2.cpp
 )
-target_link_libraries(fba_analysis PUBLIC fba_core fba_render PRIVATE Eigen3::Eigen)
+# Eigen is public: model_fit.h hands Eigen matrices to its callers.
+target_link_libraries(fba_analysis PUBLIC fba_core fba_render Eigen3::Eigen)
 fba_install_library(fba_analysis analysis DEPENDS Eigen3)

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "fba/fap_file.h"
@@ -32,6 +33,9 @@ struct Writer {
   std::string ext;                      // output file extension
   bool (*looks_right)(const std::string& bytes);
 };
+
+// gtest prints a parameter by name, not as raw bytes in ctest's test list.
+void PrintTo(const Writer& writer, std::ostream* os) { *os << writer.name; }
 
 std::string WithOut(const std::string& args, const std::string& out) {
   std::string s = args;

@@ -123,13 +123,17 @@ class PyDecoder {
         pending_error_ = event.status();
         break;
       }
-      if (*event != codec::DecodeEvent::kFrame) {
-        done_ = *event == codec::DecodeEvent::kEndOfStream;
+      if (*event == codec::DecodeEvent::kEndOfStream) {
+        done_ = true;
+        // The frame slots skipped after the last plane, as fba.decode gives them.
+        ThrowIfError(builder_.Finish(decoder_.frame_slots(), track.frames, "<bytes>"));
         break;
       }
+      if (*event != codec::DecodeEvent::kFrame) break;
       if (!have_fps_) fps_ = frame.plane.frame_rate;
       have_fps_ = true;
-      track.frames.push_back(codec::FrameForOutput(frame));
+      // The frames fba.decode gives: skipped slots repeat the held frame, held values explicit.
+      ThrowIfError(builder_.Add(frame, track.frames, "<bytes>"));
     }
     Warn(NewWarnings());
     track.fps = fps_;
@@ -143,6 +147,7 @@ class PyDecoder {
   }
 
   codec::StreamDecoder decoder_;
+  codec::TrackBuilder builder_;
   Status pending_error_;
   double fps_ = codec::kDefaultStreamFrameRate;
   bool have_fps_ = false, finished_ = false, done_ = false;
