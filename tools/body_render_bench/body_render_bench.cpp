@@ -17,16 +17,11 @@
 #include "fba/body/bvh_convert.h"
 #include "fba/body_render/body_renderer.h"
 #include "fba/render/face_model.h"
+#include "tools/cpu_clock.h"
 
 using namespace fba;
 
 namespace {
-
-double CpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 int BapOf(const char* name) { return BapNumberByName(name).value_or(1); }
 
@@ -109,9 +104,9 @@ int main(int argc, char** argv) {
   render::FigurePlayer player(*renderer, track.angle_unit);
   render::Image img;
   const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = CpuSeconds();
+  const double c0 = fba::cli::ProcessCpuSeconds();
   for (int i = 0; i < frames; ++i) player.Render(nullptr, &track.frames[static_cast<size_t>(i) % track.frames.size()], img);
-  const double cpu = CpuSeconds() - c0;
+  const double cpu = fba::cli::ProcessCpuSeconds() - c0;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("body render %dx%d%s (%zu triangles): %d frames, wall %.3f s (%.1f frames/s), cpu %.3f s (%.1f frames/s)\n",
               width, height, with_face ? " with the face" : "", renderer->triangle_count(), frames, s, frames / s, cpu,

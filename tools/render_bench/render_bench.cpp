@@ -14,17 +14,11 @@
 #include "fba/render/renderer.h"
 #include "fba/video/png.h"
 #include "fba/video/video_writer.h"
+#include "tools/cpu_clock.h"
 
 using namespace fba;
 
 namespace {
-
-// Process CPU time: the machine is shared, so wall time alone overstates the cost.
-double CpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 FapFrame Expression(int e) {
   FapFrame f;
@@ -67,13 +61,13 @@ int main(int argc, char** argv) {
   }
   render::Image img;
   const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = CpuSeconds();
+  const double c0 = fba::cli::ProcessCpuSeconds();
   for (int i = 0; i < frames; ++i) {
     FapFrame f = Expression(1 + i % 6);
     f.expression.intensity1 = 20 + i % 40;
     renderer->Render(f, img);
   }
-  const double cpu = CpuSeconds() - c0;
+  const double cpu = fba::cli::ProcessCpuSeconds() - c0;
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("render %dx%d: %d frames, wall %.3f s (%.1f frames/s), cpu %.3f s (%.1f frames/s)\n", width, height,
               frames, s, frames / s, cpu, frames / cpu);
@@ -100,7 +94,7 @@ int main(int argc, char** argv) {
                               {"png folder", out_dir + "/bench_png/", {}}};
     for (const Target& t : targets) {
       const auto w0 = std::chrono::steady_clock::now();
-      const double e0 = CpuSeconds();
+      const double e0 = fba::cli::ProcessCpuSeconds();
       auto writer = video::VideoWriter::Open(t.path, width, height, 25, t.options);
       if (!writer.ok()) {
         std::fprintf(stderr, "%s\n", writer.status().message().c_str());
@@ -109,7 +103,7 @@ int main(int argc, char** argv) {
       for (const render::Image& img : clip)
         if (!(*writer)->Write(img).ok()) return 1;
       if (!(*writer)->Close().ok()) return 1;
-      const double ecpu = CpuSeconds() - e0;
+      const double ecpu = fba::cli::ProcessCpuSeconds() - e0;
       const double ewall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       std::printf("encode %-26s %s: 100 frames, wall %.3f s (%.1f frames/s), cpu %.3f s (%.1f frames/s)\n", t.label,
                   (*writer)->encoder_name().c_str(), ewall, 100 / ewall, ecpu, 100 / ecpu);
