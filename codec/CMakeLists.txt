@@ -9,6 +9,7 @@ add_library(fba_codec STATIC
   coding_state.cpp
   level_choice.cpp
   encoder.cpp
+  encoder_output.cpp
   decoder.cpp
 )
 target_link_libraries(fba_codec PUBLIC fba_core)

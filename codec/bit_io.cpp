@@ -27,6 +27,13 @@ void BitWriter::Append(const BitWriter& other) {
   }
 }
 
+void BitWriter::Truncate(uint64_t position) {
+  const uint64_t rel = position - taken_bits_;
+  bytes_.resize(static_cast<size_t>((rel + 7) / 8));
+  if (rel % 8 != 0) bytes_.back() = static_cast<uint8_t>(bytes_.back() & (0xFF00u >> (rel % 8)));
+  bits_ = rel;
+}
+
 std::vector<uint8_t> BitWriter::TakeCompleteBytesBefore(uint64_t limit) {
   const uint64_t held_limit = limit < taken_bits_ ? 0 : std::min(limit - taken_bits_, bits_);
   const uint64_t whole = held_limit / 8;

@@ -56,6 +56,9 @@ class BitWriter {
 
   // Appends every bit written to `other` (which must not have had bytes taken out).
   void Append(const BitWriter& other);
+  // Drops every bit from absolute position `position` on (the encoder's roll-back of a period).
+  // Precondition: first_held_bit() <= position <= position().
+  void Truncate(uint64_t position);
 
   // Bit at an absolute position that has not been taken out yet.
   uint32_t BitAt(uint64_t absolute) const {

@@ -3,30 +3,31 @@
 #include <cstdint>
 
 namespace fba::codec {
+namespace {
+
+struct LowLevelFaps {
+  std::array<uint16_t, kNumFaps - kFirstLowLevelFap + 1> faps{};
+  LowLevelFaps() {
+    for (size_t i = 0; i < faps.size(); ++i) faps[i] = static_cast<uint16_t>(kFirstLowLevelFap + static_cast<int>(i));
+  }
+};
+
+std::string BapWhat(int bap) { return "BAP " + std::to_string(bap) + " (" + std::string(Bap(bap).name) + ")"; }
+
+}  // namespace
+
+std::span<const uint16_t> LowLevelFapOrder() {
+  static const LowLevelFaps order;
+  return order.faps;
+}
 
 bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
   const bool reloaded = ranges.BeginIntraPlane(h.fap_quant);
   ranges.ApplyMinMax(h.minmax, h.mask, h.fap_quant);
   mask = h.mask;
   fap_quant = h.fap_quant;
-  active_low.clear();
-  mask_runs.clear();
-  active_low.reserve(kNumFaps);  // once for the largest mask, not one growth step at a time
-  mask_runs.reserve(kNumFaps / 2);
-  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    const int64_t fap_step = FapStep(fap, fap_quant);
-    step[static_cast<size_t>(fap)] = fap_step;
-    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
-    const size_t i = active_low.size();
-    low_intra_min[i] = ranges.intra(fap).min;
-    low_pred_min[i] = ranges.pred(fap).min;
-    low_scale[i] = static_cast<int32_t>(Dequantise(1, fap_step));  // QP_i * 31 at most
-    if (!mask_runs.empty() && mask_runs.back().first_fap + mask_runs.back().length == fap)
-      ++mask_runs.back().length;
-    else
-      mask_runs.push_back({static_cast<uint8_t>(fap), static_cast<uint8_t>(i), 1});
-    active_low.push_back(static_cast<uint8_t>(fap));
-  }
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) step[static_cast<size_t>(fap)] = FapStep(fap, fap_quant);
+  low.Build(mask, LowLevelFapOrder(), ranges, step);
   mirror_copies.clear();
   mirror_copies.reserve(LeftRightFapPairs().size());
   for (const auto& pair : LeftRightFapPairs()) {
@@ -35,7 +36,7 @@ bool CodingState::ApplyIntraHeader(const IntraFaceHeader& h) {
     if (left != right)
       mirror_copies.emplace_back(static_cast<uint8_t>(left ? pair[0] : pair[1]), static_cast<uint8_t>(left ? pair[1] : pair[0]));
   }
-  models.ResetForIntraPlane(mask, active_low, ranges);
+  models.ResetForIntraPlane(mask, low.active, ranges);
   have_intra = true;
   return reloaded;
 }
@@ -54,22 +55,15 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
   symbols.flags.viseme_def = frame.viseme.def ? 1 : 0;
   symbols.flags.init_face = frame.expression.init_face ? 1 : 0;
   symbols.flags.expression_def = frame.expression.def ? 1 : 0;
-  for (size_t i = 0; i < state.active_low.size(); ++i) {
-    const uint8_t fap = state.active_low[i];
-    // LowLevelToSymbol with the step precomputed; the slow call only to word an error.
-    const LevelRange& range = intra ? state.ranges.intra(fap) : state.ranges.pred(fap);
-    int32_t& r = state.recon.low[fap];
-    const int64_t level = LevelForStep(frame.value(fap), intra, state.step[fap], r);
-    const int64_t next = ReconForStep(level, intra, state.step[fap], r);
-    if (!range.contains(level) || !FitsInt32(next)) [[unlikely]] {
-      const Status st = LowLevelToSymbol(fap, frame.value(fap), intra, state.ranges, state.fap_quant, state.recon,
-                                         symbols.low[i]);
-      return wrap(st.ok() ? OutOfRange("internal: fast and slow paths disagree") : st);
-    }
-    symbols.low[i] = static_cast<int>(level - range.min);
-    r = static_cast<int32_t>(next);
-  }
-  return Status::Ok();
+  // The slow one-FAP call only to word an error.
+  auto describe = [&](uint16_t fap, int64_t value, bool in_intra, int64_t, const LevelRange&) {
+    int unused = 0;
+    const Status st = LowLevelToSymbol(fap, value, in_intra, state.ranges, state.fap_quant, state.recon, unused);
+    return wrap(st.ok() ? OutOfRange("internal: fast and slow paths disagree") : st);
+  };
+  return ChannelValuesToSymbols(
+      [&](uint16_t fap) { return int64_t{frame.value(fap)}; }, intra, state.ranges, state.step, state.low,
+      state.recon.low, symbols.low.data(), describe);
 }
 
 Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
@@ -83,45 +77,47 @@ Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingSt
 }
 
 Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
-  // SymbolToLowLevel over the plane, from the per-plane tables (the decoder's hot loop).
-  const int32_t* const min = intra ? state.low_intra_min.data() : state.low_pred_min.data();
-  const int32_t* const scale = state.low_scale.data();
-  const int* const sym = symbols.low.data();
-  int32_t* const recon = state.recon.low.data();
-  auto delta_of = [&](size_t i) {  // level * scale, within int32 (see CodingState::low_scale)
-    return static_cast<uint32_t>(sym[i] + min[i]) * static_cast<uint32_t>(scale[i]);
+  return ChannelSymbolsToRecon(symbols.low.data(), intra, state.low, state.recon.low,
+                               [](uint16_t fap) { return LeavesInt32("FAP " + std::to_string(fap) + " (" +
+                                                                     std::string(Fap(fap).name) + ")"); });
+}
+
+int BodyCodingState::FirstBapWithoutRanges(const IntraBodyHeader& h) const {
+  BapMask missing;
+  for (int k = 0; k < kNumMinMaxSets; ++k)
+    if (!h.minmax.present[static_cast<size_t>(k)]) missing |= h.mask & ~ranges_sent[static_cast<size_t>(k)];
+  if (missing.none()) return 0;
+  for (const uint16_t bap : BapCodingOrder())
+    if (missing.test(bap - 1u)) return bap;
+  return 0;
+}
+
+void BodyCodingState::ApplyIntraHeader(const IntraBodyHeader& h) {
+  ranges.ApplyCodes(h.minmax, h.mask, BapRangeScaler(h.bap_quant));
+  for (int k = 0; k < kNumMinMaxSets; ++k)
+    if (h.minmax.present[static_cast<size_t>(k)]) ranges_sent[static_cast<size_t>(k)] |= h.mask;
+  mask = h.mask;
+  bap_quant = h.bap_quant;
+  for (int bap = 1; bap <= kNumBaps; ++bap) step[static_cast<size_t>(bap)] = BapStep(bap, bap_quant, table);
+  tables.Build(mask, BapCodingOrder(), ranges, step);
+  models.ResetForIntraPlane(tables.active, ranges);
+  have_intra = true;
+}
+
+Status BodyFrameToSymbols(const BapFrame& frame, bool intra, BodyCodingState& state, BodySymbols& symbols,
+                          const std::string& frame_label) {
+  auto describe = [&](uint16_t bap, int64_t value, bool in_intra, int64_t level, const LevelRange& range) {
+    const Status st = range.contains(level) ? LeavesInt32(BapWhat(bap)) : LevelOutOfRange(BapWhat(bap), value, in_intra, level, range);
+    return Status(st.code(), frame_label + ": " + st.message());
   };
-  if (intra) {  // an intra value is its level times the step: it cannot leave int32
-    for (const CodingState::MaskRun& run : state.mask_runs)
-      for (size_t j = 0; j < run.length; ++j)
-        recon[run.first_fap + j] = static_cast<int32_t>(delta_of(run.first_index + j));
-    return Status::Ok();
-  }
-  // Prediction plus level * scale, added modulo 2^32; a sum whose sign differs from the signs
-  // of both its terms left int32. The sums go in first and come back out if any did, so the
-  // loop has no branch and vectorises.
-  uint32_t left_int32 = 0;
-  for (const CodingState::MaskRun& run : state.mask_runs) {
-    uint32_t* const r = reinterpret_cast<uint32_t*>(recon + run.first_fap);
-    for (size_t j = 0; j < run.length; ++j) {
-      const uint32_t delta = delta_of(run.first_index + j), sum = r[j] + delta;
-      left_int32 |= (r[j] ^ sum) & (delta ^ sum);
-      r[j] = sum;
-    }
-  }
-  if (left_int32 >> 31 == 0) [[likely]]
-    return Status::Ok();
-  for (const CodingState::MaskRun& run : state.mask_runs) {
-    uint32_t* const r = reinterpret_cast<uint32_t*>(recon + run.first_fap);
-    for (size_t j = 0; j < run.length; ++j) r[j] -= delta_of(run.first_index + j);
-  }
-  for (size_t i = 0; i < state.active_low.size(); ++i) {  // the first value that leaves, to word it
-    const uint8_t fap = state.active_low[i];
-    const int64_t level = int64_t{sym[i]} + min[i];
-    if (!FitsInt32(int64_t{recon[fap]} + level * scale[i]))
-      return ApplyLowLevelLevel(fap, level, intra, state.fap_quant, state.recon);
-  }
-  return OutOfRange("internal: a reconstructed value left int32 but none is found");
+  return ChannelValuesToSymbols(
+      [&](uint16_t bap) { return int64_t{frame.value(bap)}; }, intra, state.ranges, state.step, state.tables,
+      state.recon, symbols.data(), describe);
+}
+
+Status BodySymbolsToRecon(const BodySymbols& symbols, bool intra, BodyCodingState& state) {
+  return ChannelSymbolsToRecon(symbols.data(), intra, state.tables, state.recon,
+                               [](uint16_t bap) { return LeavesInt32(BapWhat(bap)); });
 }
 
 }  // namespace fba::codec

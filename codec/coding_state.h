@@ -1,53 +1,45 @@
-// The state the encoder and the decoder both keep between planes: D's ranges, the models, the
-// closed-loop reconstruction and the current mask. Both sides change it through the same calls,
-// so what the encoder assumes is what the decoder has.
+// The state the encoder and the decoder both keep between planes, one per part: D's ranges, the
+// models, the closed-loop reconstruction and the current mask. Both sides change it through the
+// same calls, so what the encoder assumes is what the decoder has. The low-level part of each is
+// a channel (channel.h); the face adds its high-level values and D's left/right copy.
 #pragma once
 
 #include <cstdint>
 #include <array>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "codec/channel.h"
 #include "codec/plane_data.h"
 #include "codec/prediction.h"
 #include "codec/syntax.h"
 
 namespace fba::codec {
 
+// FAPs 3..68 in coding order (ascending: the face's order is its number order, §2.2).
+std::span<const uint16_t> LowLevelFapOrder();
+
 struct CodingState {
   RangeState ranges;
   CodingModels models;
   Reconstruction recon;
   FapMask mask;
-  std::vector<uint8_t> active_low;  // masked FAPs 3..68, ascending
+  ChannelTables<kNumFaps + 1> low;           // the masked FAPs 3..68 (ascending), their tables and runs
   std::array<int64_t, kNumFaps + 1> step{};  // QP_i * fap_quant, [FAP number]
-  // What reconstructing the i-th masked FAP from its symbol takes, in coding order: level =
-  // symbol + min, value = level * scale (plus the prediction in P planes), scale = the step or
-  // 1 when lossless. |level * scale| <= 1860 * 512 for any symbol of the range. Set with
-  // active_low at each intra plane.
-  std::array<int32_t, kNumFaps + 1> low_intra_min{};
-  std::array<int32_t, kNumFaps + 1> low_pred_min{};
-  std::array<int32_t, kNumFaps + 1> low_scale{};
-  // The masked FAPs as runs of consecutive numbers (a face mask has a handful): the run's
-  // FAPs first_fap.. are coded as first_index.., so the P-plane reconstruction walks both the
-  // coding-order tables and the reconstruction in memory order, and vectorises.
-  struct MaskRun {
-    uint8_t first_fap;
-    uint8_t first_index;
-    uint8_t length;
-  };
-  std::vector<MaskRun> mask_runs;
   // Left/right pairs with exactly one side masked: {from, to} (D's interpolateLR, §5.5).
   std::vector<std::pair<uint8_t, uint8_t>> mirror_copies;
   int fap_quant = 0;
   bool have_intra = false;
+
+  const std::vector<uint16_t>& active_low() const { return low.active; }
 
   // An intra plane's face header takes effect: D's default reload test, the transmitted
   // min/max, the new mask, fresh models (§5.4, §6.4). Returns true if defaults were reloaded.
   bool ApplyIntraHeader(const IntraFaceHeader& h);
 
   int active_count() const {
-    return static_cast<int>(active_low.size()) + (mask.test(0) ? 1 : 0) + (mask.test(1) ? 1 : 0);
+    return static_cast<int>(low.active.size()) + (mask.test(0) ? 1 : 0) + (mask.test(1) ? 1 : 0);
   }
 };
 
@@ -60,5 +52,36 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
 // 32-bit range leaves the reconstruction (which is also the held output) as it was.
 Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
 Status LowLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state);
+
+// The body's state (fba-bap.md §1.4, §3): kept apart from the face's and touched only by planes
+// with body data, so an intra face plane does not reset the body nor the other way round.
+struct BodyCodingState {
+  BodyRanges ranges;   // D has no default BAP ranges: only transmitted codes set them (§2.4)
+  BodyModels models;
+  std::array<int32_t, kNumBaps + 1> recon{};  // [BAP number]: the prediction, and D's held output
+  BapMask mask;
+  ChannelTables<kNumBaps + 1> tables;         // the masked BAPs in coding order, their tables and runs
+  std::array<int64_t, kNumBaps + 1> step{};   // BQP * bap_pred_scale[bap_quant], [BAP number]
+  int bap_quant = 0;
+  BqpTable table = BqpTable::kReference;  // nothing in the stream says which (§6.2): the caller's choice
+  bool have_intra = false;
+  std::array<BapMask, kNumMinMaxSets> ranges_sent{};  // [set]: the BAPs whose codes that set has carried
+
+  explicit BodyCodingState(BqpTable bqp_table = BqpTable::kReference) : table(bqp_table) {}
+  const std::vector<uint16_t>& active() const { return tables.active; }
+
+  // An intra plane's body header takes effect: the transmitted min/max (ranges not sent are kept,
+  // unrescaled), the new mask, bap_quant and steps, fresh models (§2.4, §3.2).
+  void ApplyIntraHeader(const IntraBodyHeader& h);
+  // The first BAP (in coding order) that `h` masks although one of its four ranges was never
+  // transmitted, in this header or an earlier one, or 0. D has no default BAP ranges and its
+  // initial ones are unknown (§2.4, §3.6): a stream that relies on them cannot be decoded.
+  int FirstBapWithoutRanges(const IntraBodyHeader& h) const;
+};
+
+// The body's twins of FrameToSymbols and LowLevelSymbolsToRecon.
+Status BodyFrameToSymbols(const BapFrame& frame, bool intra, BodyCodingState& state, BodySymbols& symbols,
+                          const std::string& frame_label);
+Status BodySymbolsToRecon(const BodySymbols& symbols, bool intra, BodyCodingState& state);
 
 }  // namespace fba::codec

@@ -55,7 +55,8 @@ FapFrame FrameForOutput(const DecodedFrame& decoded) {
   return out;
 }
 
-StreamDecoder::StreamDecoder(DecoderOptions options) : options_(std::move(options)) {}
+StreamDecoder::StreamDecoder(DecoderOptions options)
+    : options_(std::move(options)), body_coding_(options_.bqp_table) {}
 
 void StreamDecoder::Push(std::span<const uint8_t> bytes) { buf_.insert(buf_.end(), bytes.begin(), bytes.end()); }
 
@@ -103,6 +104,7 @@ Result<DecodeEvent> StreamDecoder::Fail(Status status, uint64_t plane_start_bit)
     const uint64_t floor = failed_byte > kResyncBacktrackBytes ? failed_byte - kResyncBacktrackBytes : 0;
     resync_from_byte_ = std::max({last_code_byte_ + 1, floor, next_untried_byte_, uint64_t{4}});
     state_coding_.have_intra = false;  // only an intra plane can restart decoding
+    body_coding_.have_intra = false;
     at_start_code_ = false;
     return status;  // Next() sees State::kResync and carries on
   }
@@ -283,18 +285,35 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
     }
     return Fail(std::move(st), plane_start);
   }
-  if (!header.is_intra && !state_coding_.have_intra)
+  const bool face_part = header.has_face(), body_part = header.has_body();
+  if (!header.is_intra && face_part && !state_coding_.have_intra)
     return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start,
                         "predictive plane before any intra plane (nothing to predict from)"),
                 plane_start);
+  if (!header.is_intra && body_part && !body_coding_.have_intra)
+    return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start,
+                        "predictive plane with body data before any intra plane with body data (nothing to predict "
+                        "from)"),
+                plane_start);
 
-  const FapMask& mask = header.is_intra ? header.face.mask : state_coding_.mask;
-  size_t low_count = state_coding_.active_low.size();
-  if (header.is_intra) {
-    low_count = 0;
-    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) low_count += mask.test(static_cast<size_t>(fap - 1));
+  // Wait for the worst case of the plane's coded data: the face part's, then the body part's
+  // (in a face + body intra plane its intra header comes after the face data, so its mask is
+  // not known yet: every BAP).
+  uint64_t bound = 0;
+  if (face_part) {
+    const FapMask& mask = header.is_intra ? header.face.mask : state_coding_.mask;
+    size_t low_count = state_coding_.low.active.size();
+    if (header.is_intra) {
+      low_count = 0;
+      for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) low_count += mask.test(static_cast<size_t>(fap - 1));
+    }
+    bound += PlaneDataReadBound(mask, low_count);
   }
-  const uint64_t bound = PlaneDataReadBound(mask, low_count);
+  if (body_part) {
+    if (!header.is_intra) bound += BodyDataReadBound(body_coding_.active().size());
+    else if (!face_part) bound += BodyDataReadBound(header.body.mask.count());
+    else bound += kMaxIntraBodyHeaderBits + BodyDataReadBound(kNumBaps);
+  }
   if (!eof_ && r.remaining() < bound) {
     need_bits_ = r.position() - plane_start + bound;
     return DecodeEvent::kNeedMoreData;
@@ -311,22 +330,35 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
   info.start_code = start_code;
   info.bit_offset = plane_start;
   info.temporal = header.temporal;
-  if (header.is_intra) info.defaults_reloaded = state_coding_.ApplyIntraHeader(header.face);
-  info.fap_quant = state_coding_.fap_quant;
-  info.active_faps = state_coding_.active_count();
-
+  info.object_mask = header.object_mask;
   AcReadVisitor coded(r, ctx, options_.rewind);
-  if (Status st = VisitPlaneData(coded, state_coding_.mask, state_coding_.active_low, header.is_intra,
-                                 state_coding_.models, symbols_);
-      !st.ok())
-    return Fail(std::move(st), plane_start);
-  // Every check before the low-level values: once in, they are also the held output.
-  if (Status st = HighLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
-    return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
-  if (const auto bad = SelectOutOfRange(state_coding_))
-    return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start, *bad), plane_start);
-  if (Status st = LowLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
-    return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+  if (face_part) {
+    if (header.is_intra) info.defaults_reloaded = state_coding_.ApplyIntraHeader(header.face);
+    info.fap_quant = state_coding_.fap_quant;
+    info.active_faps = state_coding_.active_count();
+    if (Status st = VisitPlaneData(coded, state_coding_.mask, state_coding_.low.active, header.is_intra,
+                                   state_coding_.models, symbols_);
+        !st.ok())
+      return Fail(std::move(st), plane_start);
+  }
+  if (body_part) {
+    if (Status st = DecodeBodyPart(r, coded, ctx, header, info); !st.ok()) return Fail(std::move(st), plane_start);
+  }
+  // Every check before the face's low-level values: once in, they are also the held output.
+  if (face_part) {
+    if (Status st = HighLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
+      return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+    if (const auto bad = SelectOutOfRange(state_coding_))
+      return Fail(ErrorAt(StatusCode::kBitstreamError, ctx, plane_start, *bad), plane_start);
+    if (Status st = LowLevelSymbolsToRecon(symbols_, header.is_intra, state_coding_); !st.ok())
+      return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+  }
+  if (body_part) {
+    if (Status st = BodySymbolsToRecon(body_symbols_, header.is_intra, body_coding_); !st.ok())
+      return Fail(ErrorAt(st.code(), ctx, plane_start, st.message()), plane_start);
+  }
+  face_seen_ = face_seen_ || face_part;
+  body_seen_ = body_seen_ || body_part;
 
   pos_ = r.position();
   info.bits = pos_ - plane_start;
@@ -343,7 +375,16 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
 void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
   const int64_t index = next_frame_index_ + h.temporal.frames_to_skip;
   if (h.is_intra && h.temporal.has_frame_rate) {
-    const double rate = FrameRateOf(h.temporal);
+    // D takes a body-only plane's frame_rate alone, without seconds/16 and the 1000/1001
+    // offset (fba-bap.md §1.2).
+    const bool body_only = !h.has_face();
+    const double rate = body_only ? static_cast<double>(h.temporal.frame_rate) : FrameRateOf(h.temporal);
+    if (body_only && (h.temporal.rate_sixteenths != 0 || h.temporal.frequency_offset != 0) && !warned_body_rate_) {
+      warned_body_rate_ = true;
+      Warn(options_.source_name + ": plane " + std::to_string(info.plane) +
+           ": the fraction of a body-only plane's frame rate is ignored, as by the reference decoder (" +
+           std::to_string(h.temporal.frame_rate) + " fps)");
+    }
     if (rate > 0) {
       if (rate != fps_) {
         anchor_time_ += static_cast<double>(index - anchor_index_) / fps_;
@@ -381,13 +422,20 @@ void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) 
       out.mirrored.set(to - 1u);
     }
   }
-  if (st.mask.test(0))
-    held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
-                    OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
-  if (st.mask.test(1))
-    held_expression_ = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
-                        st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
-                        symbols.flags.init_face, symbols.flags.expression_def};
+  if ((out.plane.object_mask & kObjectMaskFaps) == 0) {
+    // A body-only plane holds the face; the def and init flags belong to the plane that sent them.
+    held_viseme_.def = 0;
+    held_expression_.init_face = 0;
+    held_expression_.def = 0;
+  } else {
+    if (st.mask.test(0))
+      held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
+                      OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
+    if (st.mask.test(1))
+      held_expression_ = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
+                          st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
+                          symbols.flags.init_face, symbols.flags.expression_def};
+  }
   FapFrame& frame = out.frame;
   frame.frame_number = out.plane.frame_index;
   frame.mask = st.mask;
@@ -395,6 +443,43 @@ void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) 
   std::copy(st.recon.low.begin() + kFirstLowLevelFap, st.recon.low.end(), frame.values.begin() + kFirstLowLevelFap - 1);
   frame.viseme = held_viseme_;
   frame.expression = held_expression_;
+  out.has_face = face_seen_;
+  out.has_body = body_seen_;
+  FinishBodyFrame(out);
+}
+
+Status StreamDecoder::DecodeBodyPart(BitReader& r, AcReadVisitor& coded, const ErrorContext& ctx, PlaneHeader& header,
+                                     PlaneInfo& info) {
+  info.body_bit_offset = r.position();
+  if (header.is_intra) {
+    if (header.has_face()) {  // after the face data (fba-bap.md §1.3)
+      ReadVisitor fixed(r, ctx);
+      FBA_RETURN_IF_ERROR(VisitIntraBodyHeader(fixed, header.body));
+    }
+    if (const int bap = body_coding_.FirstBapWithoutRanges(header.body); bap != 0)
+      return ErrorAt(StatusCode::kBitstreamError, ctx, info.body_bit_offset,
+                     "BAP " + std::to_string(bap) + " (" + std::string(Bap(bap).name) +
+                         ") is masked but not all four of its min/max ranges were ever sent (the reference decoder "
+                         "has no default BAP ranges)");
+    body_coding_.ApplyIntraHeader(header.body);
+  }
+  info.bap_quant = body_coding_.bap_quant;
+  info.active_baps = static_cast<int>(body_coding_.active().size());
+  return VisitBodyData(coded, body_coding_.active(), header.is_intra, body_coding_.models, body_symbols_);
+}
+
+void StreamDecoder::FinishBodyFrame(DecodedFrame& out) const {
+  BapFrame& body = out.body;
+  body.frame_number = out.plane.frame_index;
+  body.mask = body_coding_.mask;
+  body.values.fill(0);
+  if (!body_seen_) {
+    body.mask.reset();
+    return;
+  }
+  // The coded BAPs' reconstructions, run by run (a run is consecutive BAP numbers).
+  for (const MaskRun& run : body_coding_.tables.runs)
+    std::copy_n(body_coding_.recon.begin() + run.first_slot, run.length, body.values.begin() + (run.first_slot - 1));
 }
 
 DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& options) {
@@ -414,8 +499,14 @@ DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& 
       break;
     }
     if (*ev == DecodeEvent::kFrame) {
-      result.track.frames.push_back(FrameForOutput(frame));
-      if (result.frames.empty()) result.track.fps = frame.plane.frame_rate;
+      if (frame.has_face) {
+        if (result.track.frames.empty()) result.track.fps = frame.plane.frame_rate;
+        result.track.frames.push_back(FrameForOutput(frame));
+      }
+      if (frame.has_body) {
+        if (result.body_track.frames.empty()) result.body_track.fps = frame.plane.frame_rate;
+        result.body_track.frames.push_back(frame.body);
+      }
       result.frames.push_back(frame);
     }
   }

@@ -1,7 +1,9 @@
-// FAP stream decoder: bytes in, frames out, in constant memory (fba-bitstream.md; D defines
-// the bitstream). Push any chunks of bytes, then pull frames with Next(); a plane is decoded
-// only once enough input is buffered for its worst case, so feeding one byte at a time gives
-// the same frames as feeding the whole stream.
+// FBA stream decoder: bytes in, frames out, in constant memory (fba-bitstream.md for faces,
+// fba-bap.md for bodies; D defines the bitstream). Push any chunks of bytes, then pull frames
+// with Next(); a plane is decoded only once enough input is buffered for its worst case, so
+// feeding one byte at a time gives the same frames as feeding the whole stream. Face planes
+// (object mask 1), body planes (2) and face + body planes (3) may mix in one stream; each part
+// keeps its own state (fba-bap.md §1.4).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "codec/arith.h"
 #include "codec/coding_state.h"
 #include "codec/syntax.h"
+#include "fba/bap_track.h"
 #include "fba/fap_track.h"
 #include "fba/status.h"
 
@@ -23,6 +26,9 @@ struct DecoderOptions {
   bool lr_copy = true;                   // D's left/right mirroring after each plane (§5.5)
   bool resync = false;                   // on an error, skip to the next plane start code
   ArithCoder::Rewind rewind = ArithCoder::Rewind::kRecommended;  // §6.5 rule (kReferenceD = D)
+  // The BAP step table the stream was made with. Nothing in a stream says which (fba-bap.md
+  // §6.2): a stream made with the other decodes without error but 102 BAPs come out scaled.
+  BqpTable bqp_table = BqpTable::kReference;
 };
 
 // Warnings a decoder keeps; later ones are counted (dropped_warnings()) and one more line says
@@ -40,8 +46,12 @@ struct PlaneInfo {
   bool start_code = false;    // preceded by a plane start code
   uint64_t bit_offset = 0;    // first bit of the plane (of its start-code stuffing, if any)
   uint64_t bits = 0;
-  int fap_quant = 0;
+  int object_mask = kObjectMaskFaps;  // 1 face, 2 body, 3 both
+  int fap_quant = 0;          // face part (0 in a body-only plane)
   int active_faps = 0;        // coded FAPs, high-level ones included
+  int bap_quant = 0;          // body part (0 in a face-only plane)
+  int active_baps = 0;        // coded BAPs
+  uint64_t body_bit_offset = 0;  // first bit of the body part (its intra header, or its segment)
   int64_t frames_skipped = 0;
   double frame_rate = 0;      // in effect for this plane
   bool defaults_reloaded = false;  // D reloaded its default ranges here (§5.4)
@@ -49,6 +59,14 @@ struct PlaneInfo {
 };
 
 struct DecodedFrame {
+  // Whether the stream has carried face (body) data up to this plane: D's output object of a
+  // part that never had data means nothing (fba-bap.md §3.6), so a track starts at its first plane.
+  bool has_face = false;
+  bool has_body = false;
+  // The body part: the coded mask (that of the last intra plane with body data) and its
+  // values; 0 outside the mask, as every BapFrame (D holds those BAPs' last values: a consumer
+  // that wants them holds them). The frame number is the frame slot, as for faces.
+  BapFrame body;
   FapFrame frame;    // mask = the coded mask; values = D's output (held outside the mask, L/R copies)
   FapMask mirrored;  // FAPs outside the mask that received a left/right copy
   PlaneInfo plane;
@@ -95,6 +113,9 @@ class StreamDecoder {
   void Compact();
   void ApplyTiming(const PlaneHeader& h, PlaneInfo& info);
   void FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out);
+  void FinishBodyFrame(DecodedFrame& out) const;
+  Status DecodeBodyPart(BitReader& r, AcReadVisitor& coded, const ErrorContext& ctx, PlaneHeader& header,
+                        PlaneInfo& info);
 
   DecoderOptions options_;
   std::vector<uint8_t> buf_;
@@ -117,6 +138,11 @@ class StreamDecoder {
   int64_t dropped_warnings_ = 0;
 
   CodingState state_coding_;
+  BodyCodingState body_coding_;
+  BodySymbols body_symbols_;
+  bool face_seen_ = false;
+  bool body_seen_ = false;
+  bool warned_body_rate_ = false;
   VisemeParams held_viseme_;  // D's output of FAPs 1 and 2, held while they are outside the mask
   ExpressionParams held_expression_;
   PlaneSymbols symbols_;
@@ -130,6 +156,10 @@ class StreamDecoder {
 };
 
 struct DecodeResult {
+  // Every frame from the first plane with body data on (DecodedFrame::body); fps = that plane's
+  // rate. The stream carries no unit: angle_unit is 1e-5 rad (ISO, [memory]) unless the caller
+  // knows better (fba decode --bap-angle-unit).
+  BapTrack body_track;
   FapTrack track;  // FrameForOutput of every frame; fps = the first plane's rate (30 if none)
   std::vector<DecodedFrame> frames;
   std::vector<std::string> warnings;

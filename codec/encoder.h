@@ -1,6 +1,8 @@
-// FAP stream encoder (predictive mode), frame at a time. Frames are buffered for one intra
-// period so the encoder can send the smallest range codes that hold every value of the period
-// (the alphabet sizes drive the bitrate); output bytes can be taken as they are produced.
+// FBA stream encoder (predictive mode), frame at a time: face planes (FAPs), body planes (BAPs,
+// fba-bap.md) or face + body planes, one part's frames or both parts' frame-aligned pairs.
+// Frames are buffered for one intra period so the encoder can send the smallest range codes
+// that hold every value of the period (the alphabet sizes drive the bitrate); output bytes can
+// be taken as they are produced.
 #pragma once
 
 #include <cstdint>
@@ -11,10 +13,12 @@
 #include <vector>
 
 #include "codec/bit_io.h"
+#include "codec/channel_plan.h"
 #include "codec/coding_state.h"
 #include "codec/level_choice.h"
 #include "codec/plane_data.h"
 #include "codec/syntax.h"
+#include "fba/bap_track.h"
 #include "fba/fap_track.h"
 #include "fba/status.h"
 
@@ -24,22 +28,33 @@ namespace fba::codec {
 enum class RangeChoice : uint8_t {
   kTight,     // smallest codes holding the period's intra levels and closed-loop P levels
   kFull,      // code 31 everywhere (E's API default; the "naive" stream)
-  kDefaults,  // send no min/max sets; code within D's default ranges (§5.4), tracked exactly
+  kDefaults,  // send no min/max sets; code within D's default ranges (§5.4), tracked exactly.
+              // Faces only: D has no default BAP ranges (fba-bap.md §2.4).
 };
 
 struct EncoderOptions {
+  // What every plane carries: kObjectMaskFaps (face planes, AddFrame), kObjectMaskBaps (body
+  // planes, AddBodyFrame) or kObjectMaskFaceAndBody (both in one plane, AddFrames). One object
+  // mask for the whole stream (fba-bap.md §10 item 8).
+  int object_mask = kObjectMaskFaps;
   int fap_quant = 1;            // 0..31; 0 = lossless
+  int bap_quant = 1;            // 0..31; 0 = unquantised (values within +-1860 only, fba-bap.md §3.3)
+  // The BAP step table (fba-bap.md §6). Nothing in the stream says which: a decoder must use the
+  // same one. The reference decoder's by default.
+  BqpTable bqp_table = BqpTable::kReference;
   int intra_period = 1000;      // at most this many frames (the intra plane included) per intra period
   bool plane_start_codes = false;  // a plane start code before every intra plane (random access)
   RangeChoice ranges = RangeChoice::kTight;
-  double fps = 25.0;            // sent in every intra plane
+  double fps = 25.0;            // sent in every intra plane with face data that is an access point,
+                                // and in every intra plane of a body-only stream (as an integer)
   bool send_frame_rate = true;
   // A time code in every intra plane whose frame time (start_time + index / fps) is a whole
-  // second; the first plane always gets one.
+  // second; the first plane always gets one. Streams with face data only: a body-only stream
+  // sends no time code (fba-bap.md §10 item 7).
   bool send_time_codes = true;
   double start_time_seconds = 0;
-  // Syntax variants, for conformance coverage: type 2 instead of 1 for partial groups; type 1
-  // with all bits set instead of type 3 for full groups.
+  // Syntax variants, for conformance coverage: type 2 instead of 1 for partial face groups; type
+  // 1 with all bits set instead of type 3 for full groups (face and body).
   int partial_mask_type = kGroupMask;
   bool explicit_full_groups = false;
   // Leave out the right FAP of a left/right pair whose values are equal through an intra
@@ -50,14 +65,18 @@ struct EncoderOptions {
   // Error-bounded mode (codec/README.md): when > 0, any level whose reconstruction lies within
   // this many FAP units of a low-level value may be coded, and the cheapest under the adaptive
   // model is. Each decoded value stays within max(max_error, floor(QP_i * fap_quant / 2)) of
-  // the input. 0 = the plain quantiser. The stream is standard; any decoder reads it.
+  // the input. 0 = the plain quantiser. The stream is standard; any decoder reads it. FAPs only.
   int max_error = 0;
+  // Where a P plane's segment end would trip D's read-ahead (fba-bitstream.md §6.5), code that
+  // plane intra instead (fba-bap.md §2.5, §10 item 9: verified with D); a warning remains only
+  // where an intra plane has the case. false keeps the plane and only warns (E's bits).
+  bool recode_read_ahead = true;
   std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
 };
 
 // Per-frame extras of the frame-at-a-time API.
 struct FrameExtras {
-  int64_t frames_to_skip = 0;  // frames skipped before this one (skip_frames, §1.2)
+  int64_t frames_to_skip = 0;  // frame slots skipped after this one (skip_frames, §1.2)
   bool force_intra = false;
 };
 
@@ -74,9 +93,12 @@ class Encoder {
  public:
   static Result<Encoder> Create(const EncoderOptions& options);
 
-  // Queues a frame. Complete intra periods are encoded as soon as they are known; an error
-  // (a value no range code can represent, ...) names the FAP, frame and value.
+  // Queues a frame: a face frame (object mask 1), a body frame (2), or both (3). Complete
+  // intra periods are encoded as soon as they are known; an error (a value no range code can
+  // represent, ...) names the FAP or BAP, frame and value.
   Status AddFrame(const FapFrame& frame, const FrameExtras& extras = {});
+  Status AddBodyFrame(const BapFrame& body, const FrameExtras& extras = {});
+  Status AddFrames(const FapFrame& face, const BapFrame& body, const FrameExtras& extras = {});
   // Encodes what is buffered, then the stuffing and the end code. No frames after it.
   Status Finish();
 
@@ -88,6 +110,8 @@ class Encoder {
   uint64_t bits_written() const { return out_.position(); }
   // Segment ends that D would misread (§6.5 read-ahead case); each also gives a warning.
   int read_ahead_cases() const { return read_ahead_cases_; }
+  // P planes coded intra instead because their segment end would be misread (recode_read_ahead).
+  int read_ahead_recodes() const { return read_ahead_recodes_; }
   // Plane start codes added so the next plane's bits cannot pose as a start or end code at
   // D's byte-aligned peek (a guard; never seen in practice).
   int emulation_start_codes() const { return emulation_start_codes_; }
@@ -99,53 +123,82 @@ class Encoder {
  private:
   struct PendingFrame {
     FapFrame frame;  // what is coded: the values of the chosen levels (the input at quant 0)
+    BapFrame body;
     FrameExtras extras;
     int64_t number = 0;
     FapFrame input;  // as given; every planning of the frame starts from it
+    BapFrame body_input;
   };
-  // The open intra period: how many pending frames it holds, whether it is complete, and the
-  // level extremes the tight range choice needs (closed-loop, so they match the coding).
+  // The open intra period: how many pending frames it holds, whether it is complete, and per
+  // part the level extremes the tight range choice needs (closed-loop, so they match the coding).
   struct PeriodPlan {
     size_t length = 0;
     size_t max_length = SIZE_MAX;
     bool closed = false;
-    Reconstruction recon;
-    FapMask coded_mask;  // the frames' mask, less the FAPs mirror_pairs leaves to D's copy
-    RangeState limits;   // the ranges a frame must fit for the period to go on
-    std::array<int64_t, kNumFaps + 1> intra_level{};
-    std::array<int64_t, kNumFaps + 1> pred_min{};
-    std::array<int64_t, kNumFaps + 1> pred_max{};
-    PredictedLevelCounts level_counts;  // the P levels chosen so far (choosing_levels())
+    // Face: the frames' mask less the FAPs mirror_pairs leaves to D's copy; the ranges a frame
+    // must fit for the period to go on; the reconstruction (low and high level).
+    ChannelPlan<kNumFaps + 1> face{kFirstLowLevelFap};
+    RangeState face_limits;
+    Reconstruction face_recon;
+    // Body: the frames' mask, the limits (code 31 for the masked BAPs), the reconstruction.
+    ChannelPlan<kNumBaps + 1> body;
+    BodyRanges body_limits;
+    std::array<int32_t, kNumBaps + 1> body_recon{};
   };
-  explicit Encoder(const EncoderOptions& options) : options_(options) {}
+  // Where the output stood before a period, to write the period again (recode_read_ahead).
+  struct Mark {
+    uint64_t bits = 0;
+    size_t planes = 0, open_checks = 0, warnings = 0;
+    int64_t next_frame_index = 0;
+    bool first_plane = true, last_plane_had_start_code = false;
+    uint64_t last_plane_start = 32;
+    int read_ahead_cases = 0, emulation_start_codes = 0, padded_planes = 0;
+    CodingState face;
+    BodyCodingState body;
+  };
+  explicit Encoder(const EncoderOptions& options) : options_(options), body_state_(options.bqp_table) {}
+  bool has_face() const { return (options_.object_mask & kObjectMaskFaps) != 0; }
+  bool has_body() const { return (options_.object_mask & kObjectMaskBaps) != 0; }
   // Levels are chosen, not just rounded, whenever a value has more than one admissible level:
-  // always with max_error, and at fap_quant > 0 where a value lies half a step from two levels
-  // (the step QP_i * fap_quant is even at every even quantiser).
-  bool choosing_levels() const { return options_.max_error > 0 || options_.fap_quant > 0; }
+  // always with max_error, and at a quantiser > 0 where a value lies half a step from two
+  // levels (the step QP_i * fap_quant is even at every even quantiser; BQP * scale mostly).
+  bool choosing_face_levels() const { return options_.max_error > 0 || options_.fap_quant > 0; }
+  bool choosing_body_levels() const { return options_.bap_quant > 0; }
   int64_t ErrorBound(int fap) const {
     return std::max<int64_t>(options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
   }
+  int64_t BodyErrorBound(int bap) const { return body_steps_[static_cast<size_t>(bap)] / 2; }
+  Status AddPending(const FapFrame* face, const BapFrame* body, const FrameExtras& extras);
   Status EncodeBuffered(bool flush_all);
   Status ExtendPlan(bool flush_all);
-  bool PredictedFrameFits(const FapFrame& frame);
-  void ChooseIntraLevels(size_t index);
-  void ChoosePredictedLevels(size_t index);
-  void KeepCheapestLevelsPerFap();
+  Status PlanFaceIntra(PendingFrame& f, bool choose);
+  Status PlanBodyIntra(PendingFrame& f, bool choose);
+  bool PredictedFrameFits(PendingFrame& f, bool choose_face, bool choose_body);
+  bool KeepCheapestLevels();
   FapMask CodedMask(const FapFrame& frame) const;
-  Status EncodePeriod(bool last_of_stream);
-  IntraFaceHeader ChooseIntraHeader(const PeriodPlan& plan, const FapMask& mask) const;
-  Status EncodePlane(const PendingFrame& f, const IntraFaceHeader* face, BitWriter& plane,
-                     std::vector<SegmentEnd>& ends, bool empty_skip = false);
+  Status EncodePeriod(bool last_of_stream, bool& rewritten);
+  IntraFaceHeader ChooseIntraHeader(const ChannelPlan<kNumFaps + 1>& plan) const;
+  IntraBodyHeader ChooseBodyHeader(const ChannelPlan<kNumBaps + 1>& plan) const;
+  Status EncodePlane(const PendingFrame& f, bool intra, const IntraFaceHeader& face, const IntraBodyHeader& body,
+                     BitWriter& plane, std::vector<SegmentEnd>& ends, bool empty_skip = false);
   void AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
                    bool want_start_code);
   bool MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const;
+  Mark MarkOutput() const;
+  void RollBack(const Mark& mark);
+  // The first P plane of the period just written (planes_ from `first_plane`) whose segment
+  // end D's read-ahead would misread, or -1.
+  int64_t FirstReadAheadPlane(size_t first_plane, const std::vector<std::vector<SegmentEnd>>& ends,
+                              bool last_of_stream) const;
   void CheckReadAhead(bool final);
   std::string FrameLabel(const PendingFrame& f) const;
 
   EncoderOptions options_;
-  std::array<int64_t, kNumFaps + 1> steps_{};  // QP_i * fap_quant
+  std::array<int64_t, kNumFaps + 1> steps_{};       // QP_i * fap_quant
+  std::array<int64_t, kNumBaps + 1> body_steps_{};  // BQP * bap_pred_scale[bap_quant]
   BitWriter out_;
   CodingState state_;
+  BodyCodingState body_state_;
   std::vector<PendingFrame> pending_;
   PeriodPlan plan_;
   int64_t frames_added_ = 0;
@@ -159,6 +212,7 @@ class Encoder {
   std::vector<EncodedPlane> planes_;
   std::vector<std::string> warnings_;
   int read_ahead_cases_ = 0;
+  int read_ahead_recodes_ = 0;
   int emulation_start_codes_ = 0;
   int padded_planes_ = 0;
 };
@@ -170,6 +224,12 @@ struct EncodedStream {
 };
 
 // Encodes a whole track; options.fps is replaced by the track's fps when `use_track_fps`.
+// EncodeTrack: a face stream. EncodeBodyTrack: a body-only stream. EncodeTracks: face + body
+// planes, frame i of each in plane i (the tracks must have as many frames; see
+// AlignBodyToFace).
 Result<EncodedStream> EncodeTrack(const FapTrack& track, EncoderOptions options, bool use_track_fps = true);
+Result<EncodedStream> EncodeBodyTrack(const BapTrack& track, EncoderOptions options, bool use_track_fps = true);
+Result<EncodedStream> EncodeTracks(const FapTrack& face, const BapTrack& body, EncoderOptions options,
+                                   bool use_track_fps = true);
 
 }  // namespace fba::codec

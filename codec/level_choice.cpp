@@ -66,12 +66,12 @@ int64_t ChooseIntraLevel(int64_t x, int64_t step, int64_t max_error, const Level
   return std::clamp(target, window.lo, window.hi);
 }
 
-int64_t ChoosePredictedLevel(int fap, int64_t x, int64_t base, int64_t step, int64_t max_error,
-                             const LevelRange& range, const PredictedLevelCounts& counts) {
+int64_t ChoosePredictedLevel(int64_t x, int64_t base, int64_t step, int64_t max_error, const LevelRange& range,
+                             const LevelHistogram& counts) {
   const int64_t plain = Quantise(x - base, step);
   const LevelInterval window = Intersect(AdmissibleLevels(x, base, step, max_error), range);
   if (window.empty()) return plain;
-  return counts.MostFrequent(fap, window, plain);
+  return counts.MostFrequent(window, plain);
 }
 
 std::optional<std::vector<int64_t>> RuleLevels(LevelRule rule, std::span<const int64_t> values, int64_t step,

@@ -1,6 +1,6 @@
 // Error-bounded level choice (codec/README.md, "Error-bounded mode"): with --max-error E the
 // encoder may code, per low-level FAP value, any level whose closed-loop reconstruction lies
-// within E of the input. These functions pick that level; the encoder then codes the value the
+// within E of the input (E = floor(step / 2) in plain mode, for FAPs and BAPs alike). These functions pick that level; the encoder then codes the value the
 // level reconstructs to, which the plain quantiser maps back to exactly that level, so the
 // period planner, the tight range choice and the plane writer need nothing else.
 #pragma once
@@ -47,17 +47,15 @@ class LevelHistogram {
   std::vector<std::pair<int64_t, uint32_t>> counts_;  // (level, count), sorted by level; few
 };
 
-// The P levels chosen since the intra plane, per FAP.
+// The P levels chosen since the intra plane, per parameter (slot: FAP or BAP number).
+template <size_t kSlots>
 class PredictedLevelCounts {
  public:
-  void Count(int fap, int64_t level) { counts_[static_cast<size_t>(fap)].Count(level); }
-  uint32_t count(int fap, int64_t level) const { return counts_[static_cast<size_t>(fap)].count(level); }
-  int64_t MostFrequent(int fap, const LevelInterval& window, int64_t plain) const {
-    return counts_[static_cast<size_t>(fap)].MostFrequent(window, plain);
-  }
+  void Count(int slot, int64_t level) { counts_[static_cast<size_t>(slot)].Count(level); }
+  const LevelHistogram& of(int slot) const { return counts_[static_cast<size_t>(slot)]; }
 
  private:
-  std::array<LevelHistogram, kNumFaps + 1> counts_{};  // [FAP number]
+  std::array<LevelHistogram, kSlots> counts_{};  // [slot]
 };
 
 // The intra level of value x: inside `range` and within max_error of x if possible, nearest to
@@ -68,10 +66,10 @@ int64_t ChooseIntraLevel(int64_t x, int64_t step, int64_t max_error, const Level
                          std::optional<int64_t> next_value);
 
 // The predicted level of value x after reconstruction `base`: among the admissible levels of
-// `range`, the one the adaptive model makes cheapest (the most frequent so far); the plain
-// level when none is admissible.
-int64_t ChoosePredictedLevel(int fap, int64_t x, int64_t base, int64_t step, int64_t max_error,
-                             const LevelRange& range, const PredictedLevelCounts& counts);
+// `range`, the one the adaptive model makes cheapest (the most frequent in `counts`, the
+// parameter's P levels so far); the plain level when none is admissible.
+int64_t ChoosePredictedLevel(int64_t x, int64_t base, int64_t step, int64_t max_error, const LevelRange& range,
+                             const LevelHistogram& counts);
 
 // Whole-period rules the encoder also tries for each FAP, beside its frame-by-frame choice:
 // the nearest level (the plain quantiser), the admissible level nearest zero, and the

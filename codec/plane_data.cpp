@@ -1,66 +1,34 @@
 #include "codec/plane_data.h"
 
 namespace fba::codec {
-namespace {
 
-std::string SymbolName(int what) {
+std::string SymbolName(int what, Part part) {
+  if (part == Part::kBody) return "BAP " + std::to_string(what) + " (" + std::string(Bap(what).name) + ")";
   if (what < 0) return HighLevelName(-1 - what);
   return "FAP " + std::to_string(what) + " (" + std::string(Fap(what).name) + ")";
 }
 
-}  // namespace
-
-void CodingModels::ResetForIntraPlane(const FapMask& mask, std::span<const uint8_t> active_low,
+void CodingModels::ResetForIntraPlane(const FapMask& mask, std::span<const uint16_t> active_low,
                                       const RangeState& ranges) {
   const int bound = ranges.high_level_bound();
-  auto high_masked = [&](int k) { return mask.test(k <= kVisemeBlend ? 0 : 1); };
-  size_t count = 0;
-  for (const uint8_t fap : active_low) count += static_cast<size_t>(ranges.pred(fap).size());
+  std::array<std::array<int, 2>, kNumHighLevel> high{};
   for (int k = 0; k < kNumHighLevel; ++k)
-    if (high_masked(k)) count += static_cast<size_t>(HighLevelAlphabet(k, false, bound));
-  counts_.resize(count);
-  uint16_t* next = counts_.data();
-  for (size_t i = 0; i < active_low.size(); ++i) {
-    low_intra[i].Reset(ranges.intra(active_low[i]).size(), /*adaptive=*/false, nullptr);
-    low_pred[i].Reset(ranges.pred(active_low[i]).size(), /*adaptive=*/true, next);
-    next += low_pred[i].size();
-  }
-  for (int k = 0; k < kNumHighLevel; ++k) {
-    if (!high_masked(k)) continue;
-    high_intra[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, true, bound), false, nullptr);
-    high_pred[static_cast<size_t>(k)].Reset(HighLevelAlphabet(k, false, bound), true, next);
-    next += high_pred[static_cast<size_t>(k)].size();
-  }
+    if (mask.test(k <= kVisemeBlend ? 0 : 1))
+      high[static_cast<size_t>(k)] = {HighLevelAlphabet(k, true, bound), HighLevelAlphabet(k, false, bound)};
+  ChannelModels::ResetForIntraPlane(active_low, ranges, high);
 }
 
-CodingModels& CodingModels::operator=(const CodingModels& other) {
-  if (this == &other) return *this;
-  low_intra = other.low_intra;
-  low_pred = other.low_pred;
-  high_intra = other.high_intra;
-  high_pred = other.high_pred;
-  counts_ = other.counts_;
-  const uint16_t* const from = other.counts_.data();
-  const uint16_t* const from_end = from + other.counts_.size();
-  auto repoint = [&](AcModel& m) {
-    if (m.counts() >= from && m.counts() < from_end) m.Repoint(counts_.data() + (m.counts() - from));
-  };
-  for (AcModel& m : low_pred) repoint(m);
-  for (AcModel& m : high_pred) repoint(m);
-  return *this;
-}
-
-Status AcWriteVisitor::Symbol(AcModel& m, int& s, int what) {
+Status AcWriteVisitor::Symbol(AcModel& m, int& s, int what, Part part) {
   if (s < 0 || s >= m.size())
-    return OutOfRange("encoder: symbol " + std::to_string(s) + " of " + SymbolName(what) + " outside its alphabet of " +
-                      std::to_string(m.size()));
+    return OutOfRange("encoder: symbol " + std::to_string(s) + " of " + SymbolName(what, part) +
+                      " outside its alphabet of " + std::to_string(m.size()));
   coder_.EncodeSymbol(out_, m, s);
   return Status::Ok();
 }
 
-Status AcReadVisitor::SymbolError(int what) const {
+Status AcReadVisitor::SymbolError(int what, Part part) const {
   return ErrorAt(StatusCode::kBitstreamError, ctx_, coder_.DecodePosition(),
-                 "arithmetic decoder lost sync while decoding " + SymbolName(what));
+                 "arithmetic decoder lost sync while decoding " + SymbolName(what, part));
 }
 
 Status AcReadVisitor::EndSegment() {
@@ -79,11 +47,21 @@ Status AcReadVisitor::EndSegment() {
   return Status::Ok();
 }
 
+namespace {
+
+// Raw bits a segment of `symbols` symbols reads at most: the fill, 16 shifts per symbol, and a
+// stuffing bit every 22 zeros.
+uint64_t SegmentReadBound(uint64_t symbols) {
+  const uint64_t destuffed = kDecoderFillBits + kMaxShiftsPerSymbol * symbols;
+  return destuffed + destuffed / kStuffingZeroRun + 1;
+}
+
+}  // namespace
+
+uint64_t BodyDataReadBound(size_t active_baps) { return SegmentReadBound(active_baps); }
+
 uint64_t PlaneDataReadBound(const FapMask& mask, size_t active_low_faps) {
-  auto segment = [](uint64_t symbols) {
-    const uint64_t destuffed = kDecoderFillBits + kMaxShiftsPerSymbol * symbols;
-    return destuffed + destuffed / kStuffingZeroRun + 1;
-  };
+  const auto segment = SegmentReadBound;
   uint64_t bits = segment(active_low_faps);
   if (mask.test(0)) bits += segment(3) + 1;
   if (mask.test(1)) bits += segment(4) + 2;

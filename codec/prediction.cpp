@@ -12,20 +12,18 @@ bool IsSelect(int k) {
 }
 int SelectCount(int k) { return (k == kVisemeSelect1 || k == kVisemeSelect2) ? kNumVisemes : kNumExpressions; }
 
-// RangeFromCode of every code at one quantiser, computed once: it divides by fap_quant, and an
-// intra plane needs it for up to four codes per masked FAP.
-std::array<int, kMaxRangeCode + 1> RangeMagnitudes(int fap_quant) {
+}  // namespace
+
+std::array<int, kMaxRangeCode + 1> RangeMagnitudes(int scaler) {
   std::array<int, kMaxRangeCode + 1> magnitude;
-  for (int code = 0; code <= kMaxRangeCode; ++code) magnitude[static_cast<size_t>(code)] = RangeFromCode(code, fap_quant);
+  for (int code = 0; code <= kMaxRangeCode; ++code) magnitude[static_cast<size_t>(code)] = RangeFromScaledCode(code, scaler);
   return magnitude;
 }
 
-}  // namespace
-
-int SmallestRangeCode(int64_t magnitude, int fap_quant) {
+int SmallestScaledRangeCode(int64_t magnitude, int scaler) {
   if (magnitude <= 0) return 0;
   for (int code = 0; code <= kMaxRangeCode; ++code)
-    if (RangeFromCode(code, fap_quant) >= magnitude) return code;
+    if (RangeFromScaledCode(code, scaler) >= magnitude) return code;
   return -1;
 }
 
@@ -38,7 +36,7 @@ bool RangeState::BeginIntraPlane(int fap_quant) {
   if (fap4.min != 0 || fap4.max != 0) return false;
   // The defaults are multiples of 60 (checked with the FAP table) up to 1860 (§2.1), so
   // default / scaler is the magnitude of code default / 60.
-  const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(fap_quant);
+  const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(RangeScaler(fap_quant));
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
     const int i = magnitude[static_cast<size_t>(Fap(fap).default_intra_range / kRangeDelta)];
     const int p = magnitude[static_cast<size_t>(Fap(fap).default_p_range / kRangeDelta)];
@@ -46,19 +44,6 @@ bool RangeState::BeginIntraPlane(int fap_quant) {
     pred_[static_cast<size_t>(fap)] = {-p, p};
   }
   return true;
-}
-
-void RangeState::ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant) {
-  const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(fap_quant);
-  auto code = [&](int set, size_t fap) { return magnitude[sets.codes[static_cast<size_t>(set)][fap] & kMaxRangeCode]; };
-  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-    if (!mask.test(static_cast<size_t>(fap - 1))) continue;
-    const size_t f = static_cast<size_t>(fap);
-    if (sets.present[kIntraMax]) intra_[f].max = code(kIntraMax, f);
-    if (sets.present[kIntraMin]) intra_[f].min = -code(kIntraMin, f);
-    if (sets.present[kPredMax]) pred_[f].max = code(kPredMax, f);
-    if (sets.present[kPredMin]) pred_[f].min = -code(kPredMin, f);
-  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -72,11 +57,18 @@ int64_t LowLevelLevel(int fap, int64_t value, bool intra, int fap_quant, const R
 Status ApplyLowLevelLevel(int fap, int64_t level, bool intra, int fap_quant, Reconstruction& recon) {
   int32_t& r = recon.low[static_cast<size_t>(fap)];
   const int64_t next = (intra ? 0 : int64_t{r}) + Dequantise(level, FapStep(fap, fap_quant));
-  if (!FitsInt32(next))
-    return OutOfRange("reconstructed value of FAP " + std::to_string(fap) + " (" + std::string(Fap(fap).name) +
-                      ") leaves the 32-bit range");
+  if (!FitsInt32(next)) return LeavesInt32("FAP " + std::to_string(fap) + " (" + std::string(Fap(fap).name) + ")");
   r = static_cast<int32_t>(next);
   return Status::Ok();
+}
+
+Status LevelOutOfRange(const std::string& what, int64_t value, bool intra, int64_t level, const LevelRange& range) {
+  return OutOfRange(what + " value " + std::to_string(value) + (intra ? " needs intra level " : " needs predicted level ") +
+                    std::to_string(level) + ", outside the range " + RangeText(range));
+}
+
+Status LeavesInt32(const std::string& what) {
+  return OutOfRange("reconstructed value of " + what + " leaves the 32-bit range");
 }
 
 Status LowLevelToSymbol(int fap, int64_t value, bool intra, const RangeState& ranges, int fap_quant,
@@ -84,9 +76,8 @@ Status LowLevelToSymbol(int fap, int64_t value, bool intra, const RangeState& ra
   const int64_t level = LowLevelLevel(fap, value, intra, fap_quant, recon);
   const LevelRange& range = intra ? ranges.intra(fap) : ranges.pred(fap);
   if (!range.contains(level))
-    return OutOfRange("FAP " + std::to_string(fap) + " (" + std::string(Fap(fap).name) + ") value " +
-                      std::to_string(value) + (intra ? " needs intra level " : " needs predicted level ") +
-                      std::to_string(level) + ", outside the range " + RangeText(range));
+    return LevelOutOfRange("FAP " + std::to_string(fap) + " (" + std::string(Fap(fap).name) + ")", value, intra, level,
+                           range);
   symbol = static_cast<int>(level - range.min);
   return ApplyLowLevelLevel(fap, level, intra, fap_quant, recon);
 }

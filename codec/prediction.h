@@ -1,4 +1,5 @@
-// Quantisation, ranges and closed-loop prediction (fba-bitstream.md §4.3, §5), shared by the
+// Quantisation, ranges and closed-loop prediction (fba-bitstream.md §4.3, §5; the body's
+// fba-bap.md §2.4, §3.3-§3.4 are the same rules with other steps and scalers), shared by the
 // encoder and the decoder. Each value->symbol function has its symbol->value twin beside it;
 // both update the same reconstruction, so the encoder predicts exactly what the decoder sees.
 #pragma once
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "codec/syntax.h"
+#include "fba/bap_table.h"
 #include "fba/fap_table.h"
 #include "fba/fap_track.h"
 #include "fba/status.h"
@@ -32,12 +34,18 @@ inline int64_t Dequantise(int64_t level, int64_t step) { return level * std::max
 // Step of low-level FAP `fap` (§5.2): QP_i * fap_quant (0 = lossless).
 inline int64_t FapStep(int fap, int fap_quant) { return static_cast<int64_t>(Fap(fap).qp) * fap_quant; }
 
-// Range code <-> magnitude in quantised units (§1.4): trunc(c * 60 / scaler), scaler =
-// fap_quant or 1 when fap_quant is 0.
-inline int RangeScaler(int fap_quant) { return fap_quant == 0 ? 1 : fap_quant; }
-inline int RangeFromCode(int code, int fap_quant) { return code * kRangeDelta / RangeScaler(fap_quant); }
+// Range code <-> magnitude in quantised units (§1.4, fba-bap.md §2.4): trunc(c * 60 / scaler).
+// The face's scaler is fap_quant, the body's bap_pred_scale[bap_quant]; both are 1 when the
+// quantiser is 0.
+inline int RangeFromScaledCode(int code, int scaler) { return code * kRangeDelta / scaler; }
 // Smallest code whose range reaches `magnitude` (>= 0), or -1 if even code 31 does not.
-int SmallestRangeCode(int64_t magnitude, int fap_quant);
+int SmallestScaledRangeCode(int64_t magnitude, int scaler);
+inline int RangeScaler(int fap_quant) { return fap_quant == 0 ? 1 : fap_quant; }
+inline int RangeFromCode(int code, int fap_quant) { return RangeFromScaledCode(code, RangeScaler(fap_quant)); }
+inline int SmallestRangeCode(int64_t magnitude, int fap_quant) {
+  return SmallestScaledRangeCode(magnitude, RangeScaler(fap_quant));
+}
+inline int BapRangeScaler(int bap_quant) { return bap_quant == 0 ? 1 : BapPredScale(bap_quant); }
 
 struct LevelRange {
   int min = 0;
@@ -46,26 +54,56 @@ struct LevelRange {
   bool contains(int64_t level) const { return level >= min && level <= max; }
 };
 
+// trunc(c * 60 / scaler) for every code at one scaler, computed once: an intra plane needs it
+// for up to four codes per masked parameter.
+std::array<int, kMaxRangeCode + 1> RangeMagnitudes(int scaler);
+
+// D's intra and P level ranges of one part's parameters, by parameter number (slot). A range
+// that was never transmitted is 0/0 (for the body, D's constructor value is unknown, fba-bap.md
+// §3.6; a valid stream sends every masked BAP's sets in the first intra plane that masks it).
+template <size_t kSlots>
+class LevelRanges {
+ public:
+  const LevelRange& intra(int slot) const { return intra_[static_cast<size_t>(slot)]; }
+  const LevelRange& pred(int slot) const { return pred_[static_cast<size_t>(slot)]; }
+  // The transmitted sets take effect for the masked parameters from `first_slot` on; sets not
+  // sent keep their ranges, unrescaled (fba-bap.md §2.4).
+  template <class Mask>
+  void ApplyCodes(const RangeCodeSets<kSlots>& sets, const Mask& mask, int scaler, int first_slot = 1) {
+    const std::array<int, kMaxRangeCode + 1> magnitude = RangeMagnitudes(scaler);
+    auto code = [&](int set, size_t slot) { return magnitude[sets.codes[static_cast<size_t>(set)][slot] & kMaxRangeCode]; };
+    for (size_t slot = static_cast<size_t>(first_slot); slot < kSlots; ++slot) {
+      if (!mask.test(slot - 1)) continue;
+      if (sets.present[kIntraMax]) intra_[slot].max = code(kIntraMax, slot);
+      if (sets.present[kIntraMin]) intra_[slot].min = -code(kIntraMin, slot);
+      if (sets.present[kPredMax]) pred_[slot].max = code(kPredMax, slot);
+      if (sets.present[kPredMin]) pred_[slot].min = -code(kPredMin, slot);
+    }
+  }
+
+ protected:
+  std::array<LevelRange, kSlots> intra_{};  // [slot]; all 0/0 before the first plane
+  std::array<LevelRange, kSlots> pred_{};
+};
+using BodyRanges = LevelRanges<kNumBaps + 1>;
+
 // The high-level alphabet bound M (§4.3): trunc((63 + trunc(q/2)) / q).
 inline int HighLevelBound(int fap_quant) { return (63 + fap_quant / 2) / fap_quant; }
 
 // D's range state (§5.4). At every intra plane, before the min/max sets are applied: if FAP 4's
 // intra range is 0/0 (always so at the first), the defaults of all FAPs 3..68 are reloaded,
 // scaled by the new fap_quant. M is recomputed whenever fap_quant != 0 and kept otherwise.
-class RangeState {
+class RangeState : public LevelRanges<kNumFaps + 1> {
  public:
   RangeState() = default;
   // Returns true if the defaults were reloaded.
   bool BeginIntraPlane(int fap_quant);
-  void ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant);
-
-  const LevelRange& intra(int fap) const { return intra_[static_cast<size_t>(fap)]; }
-  const LevelRange& pred(int fap) const { return pred_[static_cast<size_t>(fap)]; }
+  void ApplyMinMax(const MinMaxSets& sets, const FapMask& mask, int fap_quant) {
+    ApplyCodes(sets, mask, RangeScaler(fap_quant), kFirstLowLevelFap);
+  }
   int high_level_bound() const { return high_level_bound_; }
 
  private:
-  std::array<LevelRange, kNumFaps + 1> intra_{};  // [FAP number]; all 0/0 before the first plane
-  std::array<LevelRange, kNumFaps + 1> pred_{};
   int high_level_bound_ = 63;
 };
 
@@ -93,6 +131,9 @@ struct PlaneSymbols {
   std::array<int, kNumFaps + 1> low{};  // [i]: the i-th masked FAP 3..68, in coding order
 };
 
+// Symbols of one plane's body part: [i] for the i-th masked BAP in coding order.
+using BodySymbols = std::array<int, kNumBaps + 1>;
+
 // The reconstruction both sides keep (the closed-loop predictor). D holds a FAP's last value
 // while it is outside the mask (§5.5); the decoder's is also its output, left/right copies
 // included (see StreamDecoder::FinishFrame).
@@ -100,6 +141,12 @@ struct Reconstruction {
   std::array<int32_t, kNumFaps + 1> low{};  // [FAP number]
   std::array<int, kNumHighLevel> high{};
 };
+
+// The two ways a value fails to code, worded once for every part: "<what> value V needs intra
+// level L, outside the range [a, b]" and "reconstructed value of <what> leaves the 32-bit
+// range". `what` names the parameter ("FAP 4 (lower_t_midlip)", "BAP 39 (r_elbow_flexion)").
+Status LevelOutOfRange(const std::string& what, int64_t value, bool intra, int64_t level, const LevelRange& range);
+Status LeavesInt32(const std::string& what);
 
 // Low-level FAP: value -> symbol (encoder) and symbol -> value (decoder). On failure the
 // message says what did not fit (the caller adds frame and plane).

@@ -1,7 +1,10 @@
-// The fixed-length syntax of an fba_object_plane (fba-bitstream.md §1.2-§1.4), described once.
-// Each Visit* function walks one structure with a visitor V that either writes the fields
-// (WriteVisitor) or reads them (ReadVisitor), so the encoder and the decoder share one
-// description of the bit layout:
+// The fixed-length syntax of an fba_object_plane (fba-bitstream.md §1.2-§1.4 for the face,
+// fba-bap.md §1-§2 for the body), described once. Each Visit* function walks one structure with
+// a visitor V that either writes the fields (WriteVisitor) or reads them (ReadVisitor), so the
+// encoder and the decoder share one description of the bit layout. The face's and the body's
+// intra headers have the same shape (quant, group masks, gender, coding type, min/max sets) and
+// are walked by the same functions over a PartSyntax that says how each part spells them.
+//
 //
 //   v.Bits(n, field, name)   n-bit unsigned field (written from / read into `field`)
 //   v.Flag(field, name)      1-bit boolean
@@ -16,7 +19,10 @@
 #include <climits>
 #include <string>
 
+#include <span>
+
 #include "codec/bit_io.h"
+#include "fba/bap_track.h"
 #include "fba/fap_track.h"
 #include "fba/status.h"
 
@@ -37,17 +43,21 @@ struct TemporalHeader {
   bool operator==(const TemporalHeader&) const = default;
 };
 
-// The four optional min/max sets of §1.4, in bitstream order.
+// The four optional min/max sets of §1.4 (fba-bap.md §2.4), in bitstream order.
 enum MinMaxSet : int { kIntraMax = 0, kIntraMin = 1, kPredMax = 2, kPredMin = 3 };
 inline constexpr int kNumMinMaxSets = 4;
 inline constexpr int kMaxRangeCode = 31;  // 5-bit codes
-struct MinMaxSets {
+// The sets of one part, codes by parameter number (slot): FAP 3..68 or BAP 1..296.
+template <size_t kSlots>
+struct RangeCodeSets {
   std::array<bool, kNumMinMaxSets> present{};
-  std::array<std::array<uint8_t, kNumFaps + 1>, kNumMinMaxSets> codes{};  // [set][FAP number]
-  bool operator==(const MinMaxSets&) const = default;
+  std::array<std::array<uint8_t, kSlots>, kNumMinMaxSets> codes{};  // [set][parameter number]
+  bool operator==(const RangeCodeSets&) const = default;
 };
+using MinMaxSets = RangeCodeSets<kNumFaps + 1>;
+using BapMinMaxSets = RangeCodeSets<kNumBaps + 1>;
 
-// Mask types (§1.3).
+// Mask types (§1.3; for BAPs type 2 is illegal, fba-bap.md §2.2).
 enum MaskType : int { kGroupAbsent = 0, kGroupMask = 1, kGroupMaskInterpolate = 2, kGroupAll = 3 };
 
 // The intra-only face fields (§1.3) up to the coded data.
@@ -61,18 +71,55 @@ struct IntraFaceHeader {
   bool operator==(const IntraFaceHeader&) const = default;
 };
 
+// The intra-only body fields (fba-bap.md §2.1) up to the body AC segment.
+struct IntraBodyHeader {
+  int bap_quant = 0;                               // 5 bits
+  std::array<int, kNumBapGroups + 1> mask_type{};  // [group 1..24]: 0, 1 or 3
+  BapMask mask;
+  int suggested_gender = 0;  // stored and ignored (D); our encoder writes 0
+  int coding_type = 0;       // 0 predictive, 1 DCT (unsupported)
+  BapMinMaxSets minmax;
+  bool operator==(const IntraBodyHeader&) const = default;
+};
+
 inline constexpr int kObjectMaskFaps = 1;
 inline constexpr int kObjectMaskBaps = 2;
+inline constexpr int kObjectMaskFaceAndBody = kObjectMaskFaps | kObjectMaskBaps;
 
 // Everything of a plane before its first arithmetic-coded segment (the optional plane start
-// code is handled by the stream reader/writer, since it is found by peeking).
+// code is handled by the stream reader/writer, since it is found by peeking): is_intra, the
+// object mask, the one temporal header, and in an intra plane the intra header of the plane's
+// first part: the face's when the mask has face data, else the body's. In a face + body plane
+// (mask 3) the body's intra header follows the face data (fba-bap.md §1.3), so it is visited
+// there, with VisitIntraBodyHeader.
 struct PlaneHeader {
   bool is_intra = false;
   int object_mask = kObjectMaskFaps;  // 2 bits
   TemporalHeader temporal;
-  IntraFaceHeader face;  // meaningful when is_intra
+  IntraFaceHeader face;  // meaningful when is_intra and the mask has face data
+  IntraBodyHeader body;  // meaningful when is_intra and the mask is body only (2)
+  bool has_face() const { return (object_mask & kObjectMaskFaps) != 0; }
+  bool has_body() const { return (object_mask & kObjectMaskBaps) != 0; }
   bool operator==(const PlaneHeader&) const = default;
 };
+
+// How one part spells its intra header: field names (for messages), its groups with their
+// members in coding order (the mask bits), which of them the min/max walk visits (the face's
+// group 1, the high-level FAPs, has no ranges), and whether mask type 2 is legal.
+struct PartSyntax {
+  const char* quant_name;           // "fap_quant", "bap_quant"
+  const char* marker_name;          // the marker before each mask type
+  const char* mask_type_name;
+  const char* group_mask_name;
+  const char* gender_name;
+  const char* coding_type_name;
+  const char* dct_message;          // why coding_type 1 is refused
+  std::span<const std::span<const uint16_t>> groups;  // groups 1..n, members in coding order
+  size_t first_range_group;         // 0-based index of the first group with min/max codes
+  bool mask_type_2_legal;
+};
+const PartSyntax& FaceSyntax();
+const PartSyntax& BodySyntax();
 
 // The fixed-length fields that follow the high-level segments (§1.6).
 struct HighLevelFlags {
@@ -245,42 +292,49 @@ Status VisitTemporalHeader(V& v, bool is_intra, TemporalHeader& h) {
   return Status::Ok();
 }
 
-// Marker, mask type and (types 1 and 2) the group's mask bits, for groups 1..10.
-template <class V>
-Status VisitFapMasks(V& v, IntraFaceHeader& h) {
-  for (const FapGroupInfo& g : AllFapGroups()) {
-    FBA_RETURN_IF_ERROR(v.Marker("marker_bit before fap_mask_type"));
-    int& type = h.mask_type[static_cast<size_t>(g.number)];
-    FBA_RETURN_IF_ERROR(v.Bits(2, type, "fap_mask_type"));
-    for (int fap = g.first_fap; fap <= g.last_fap; ++fap) {
-      const size_t bit = static_cast<size_t>(fap - 1);
+// Marker, mask type and (types 1 and 2) the group's mask bits, for every group of the part
+// (types[1..n]). A type the part does not allow (2 for the body) fails at the type's bit.
+template <class V, class Mask>
+Status VisitGroupMasks(V& v, const PartSyntax& syntax, std::span<int> types, Mask& mask) {
+  for (size_t g = 0; g < syntax.groups.size(); ++g) {
+    FBA_RETURN_IF_ERROR(v.Marker(syntax.marker_name));
+    int& type = types[g + 1];
+    const uint64_t type_at = v.position();
+    FBA_RETURN_IF_ERROR(v.Bits(2, type, syntax.mask_type_name));
+    if (type == kGroupMaskInterpolate && !syntax.mask_type_2_legal)
+      return v.FailAt(StatusCode::kBitstreamError, type_at,
+                      std::string(syntax.mask_type_name) + " 2 in group " + std::to_string(g + 1) +
+                          " is illegal (the reference decoder exits); expected 0, 1 or 3");
+    for (const uint16_t slot : syntax.groups[g]) {
+      const size_t bit = static_cast<size_t>(slot - 1);
       if (type == kGroupMask || type == kGroupMaskInterpolate) {
-        bool on = h.mask.test(bit);
-        FBA_RETURN_IF_ERROR(v.Flag(on, "fap_group_mask"));
-        h.mask.set(bit, on);
+        bool on = mask.test(bit);
+        FBA_RETURN_IF_ERROR(v.Flag(on, syntax.group_mask_name));
+        mask.set(bit, on);
       } else {
-        h.mask.set(bit, type == kGroupAll);
+        mask.set(bit, type == kGroupAll);
       }
     }
   }
   return Status::Ok();
 }
 
-// is_*_new_* flags, then each present set: FAPs 3..68, a marker before every 4th FAP counted
-// within the group (j reset at each group's first FAP), a 5-bit code for each masked FAP.
-template <class V>
-Status VisitMinMax(V& v, const FapMask& mask, MinMaxSets& s) {
+// is_*_new_* flags, then each present set: the part's range groups in order, a marker before
+// every 4th member counted within the group (positions 0, 4, 8, ...), a 5-bit code for each
+// masked member (face §1.4: FAPs 3..68; body fba-bap.md §2.4: BAPs in coding order).
+template <class V, class Mask, size_t kSlots>
+Status VisitRangeCodeSets(V& v, const PartSyntax& syntax, const Mask& mask, RangeCodeSets<kSlots>& s) {
   static constexpr const char* kFlagNames[kNumMinMaxSets] = {"is_i_new_max", "is_i_new_min", "is_p_new_max",
                                                              "is_p_new_min"};
   for (int k = 0; k < kNumMinMaxSets; ++k) FBA_RETURN_IF_ERROR(v.Flag(s.present[static_cast<size_t>(k)], kFlagNames[k]));
   for (int k = 0; k < kNumMinMaxSets; ++k) {
     if (!s.present[static_cast<size_t>(k)]) continue;
-    for (int group = 2; group <= kNumGroups; ++group) {
-      const FapGroupInfo& g = FapGroup(group);
-      for (int fap = g.first_fap, j = 0; fap <= g.last_fap; ++fap, ++j) {
-        if (j % 4 == 0) FBA_RETURN_IF_ERROR(v.Marker("min/max marker_bit"));
-        if (mask.test(static_cast<size_t>(fap - 1)))
-          FBA_RETURN_IF_ERROR(v.Bits(5, s.codes[static_cast<size_t>(k)][static_cast<size_t>(fap)], "min/max code"));
+    for (size_t g = syntax.first_range_group; g < syntax.groups.size(); ++g) {
+      size_t j = 0;
+      for (const uint16_t slot : syntax.groups[g]) {
+        if (j++ % 4 == 0) FBA_RETURN_IF_ERROR(v.Marker("min/max marker_bit"));
+        if (mask.test(static_cast<size_t>(slot - 1)))
+          FBA_RETURN_IF_ERROR(v.Bits(5, s.codes[static_cast<size_t>(k)][slot], "min/max code"));
       }
     }
   }
@@ -288,16 +342,33 @@ Status VisitMinMax(V& v, const FapMask& mask, MinMaxSets& s) {
 }
 
 template <class V>
-Status VisitIntraFaceHeader(V& v, IntraFaceHeader& h) {
-  FBA_RETURN_IF_ERROR(v.Bits(5, h.fap_quant, "fap_quant"));
-  FBA_RETURN_IF_ERROR(VisitFapMasks(v, h));
-  FBA_RETURN_IF_ERROR(v.Bits(1, h.suggested_gender, "fba_suggested_gender"));
+Status VisitMinMax(V& v, const FapMask& mask, MinMaxSets& s) {
+  return VisitRangeCodeSets(v, FaceSyntax(), mask, s);
+}
+
+// quant, group masks, gender, coding type (1 refused), min/max: the shape both parts share.
+template <class V, class Mask, size_t kSlots>
+Status VisitIntraPartHeader(V& v, const PartSyntax& syntax, int& quant, std::span<int> types, Mask& mask,
+                            int& gender, int& coding_type, RangeCodeSets<kSlots>& minmax) {
+  FBA_RETURN_IF_ERROR(v.Bits(5, quant, syntax.quant_name));
+  FBA_RETURN_IF_ERROR(VisitGroupMasks(v, syntax, types, mask));
+  FBA_RETURN_IF_ERROR(v.Bits(1, gender, syntax.gender_name));
   const uint64_t coding_type_at = v.position();
-  FBA_RETURN_IF_ERROR(v.Bits(1, h.coding_type, "fba_object_coding_type"));
-  if (h.coding_type != 0)
-    return v.FailAt(StatusCode::kUnsupported, coding_type_at,
-                  "fba_object_coding_type 1 (DCT/segment coding) is not supported; only predictive coding is");
-  return VisitMinMax(v, h.mask, h.minmax);
+  FBA_RETURN_IF_ERROR(v.Bits(1, coding_type, syntax.coding_type_name));
+  if (coding_type != 0) return v.FailAt(StatusCode::kUnsupported, coding_type_at, syntax.dct_message);
+  return VisitRangeCodeSets(v, syntax, mask, minmax);
+}
+
+template <class V>
+Status VisitIntraFaceHeader(V& v, IntraFaceHeader& h) {
+  return VisitIntraPartHeader(v, FaceSyntax(), h.fap_quant, std::span<int>(h.mask_type), h.mask, h.suggested_gender,
+                              h.coding_type, h.minmax);
+}
+
+template <class V>
+Status VisitIntraBodyHeader(V& v, IntraBodyHeader& h) {
+  return VisitIntraPartHeader(v, BodySyntax(), h.bap_quant, std::span<int>(h.mask_type), h.mask, h.suggested_gender,
+                              h.coding_type, h.minmax);
 }
 
 template <class V>
@@ -305,19 +376,23 @@ Status VisitPlaneHeader(V& v, PlaneHeader& h) {
   FBA_RETURN_IF_ERROR(v.Flag(h.is_intra, "is_intra"));
   const uint64_t mask_at = v.position();
   FBA_RETURN_IF_ERROR(v.Bits(2, h.object_mask, "fba_object_mask"));
-  if (h.object_mask & kObjectMaskBaps)
-    return v.FailAt(StatusCode::kUnsupported, mask_at,
-                    "fba_object_mask " + std::to_string(h.object_mask) +
-                        " carries body (BAP) data, which is not supported");
   if (h.object_mask == 0)
     return v.FailAt(StatusCode::kBitstreamError, mask_at, "fba_object_mask 0: a plane with neither FAPs nor BAPs");
+  // One temporal header for the plane, the face's when it has face data (fba-bap.md §1.3).
   FBA_RETURN_IF_ERROR(VisitTemporalHeader(v, h.is_intra, h.temporal));
-  if (h.is_intra) FBA_RETURN_IF_ERROR(VisitIntraFaceHeader(v, h.face));
-  return Status::Ok();
+  if (!h.is_intra) return Status::Ok();
+  if (h.has_face()) return VisitIntraFaceHeader(v, h.face);
+  return VisitIntraBodyHeader(v, h.body);
 }
 
+// Upper bound on the bits of an intra body header (fba-bap.md §2.1: every group type 1, all
+// four sets with every BAP masked), for the streaming decoder's wait before a face + body plane.
+inline constexpr uint64_t kMaxIntraBodyHeaderBits =
+    5 + kNumBapGroups * 3 + kNumBaps + 2 + 4 + kNumMinMaxSets * (kBapMinMaxMarkersPerSet + 5 * kNumBaps);
+
 // Derives the mask types the encoder sends for `mask`: 0 for an empty group, 3 for a full one
-// (or 1 when `explicit_full_groups`), else `partial_type` (1 or 2).
+// (or 1 when `explicit_full_groups`), else `partial_type` (1 or 2; the body allows only 1).
 std::array<int, kNumGroups + 1> ChooseMaskTypes(const FapMask& mask, int partial_type, bool explicit_full_groups);
+std::array<int, kNumBapGroups + 1> ChooseBapMaskTypes(const BapMask& mask, bool explicit_full_groups);
 
 }  // namespace fba::codec

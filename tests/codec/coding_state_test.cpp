@@ -24,12 +24,12 @@ IntraFaceHeader HeaderFor(const FapMask& mask, int fap_quant) {
 TEST(CodingState, MaskRunsFollowConsecutiveFapNumbers) {
   CodingState st;
   (void)st.ApplyIntraHeader(HeaderFor(testing::MaskOf({3, 4, 5, 10, 47, 48, 68}), 1));
-  ASSERT_EQ(st.mask_runs.size(), 4u);
+  ASSERT_EQ(st.low.runs.size(), 4u);
   const int expected[4][3] = {{3, 0, 3}, {10, 3, 1}, {47, 4, 2}, {68, 6, 1}};
   for (size_t r = 0; r < 4; ++r) {
-    EXPECT_EQ(st.mask_runs[r].first_fap, expected[r][0]);
-    EXPECT_EQ(st.mask_runs[r].first_index, expected[r][1]);
-    EXPECT_EQ(st.mask_runs[r].length, expected[r][2]);
+    EXPECT_EQ(st.low.runs[r].first_slot, expected[r][0]);
+    EXPECT_EQ(st.low.runs[r].first_index, expected[r][1]);
+    EXPECT_EQ(st.low.runs[r].length, expected[r][2]);
   }
 }
 
@@ -47,8 +47,8 @@ TEST(CodingState, PlaneReconstructionMatchesOneFapAtATime) {
     for (int plane = 0; plane < 6; ++plane) {
       const bool intra = plane == 0;
       PlaneSymbols symbols;
-      for (size_t i = 0; i < fast.active_low.size(); ++i) {
-        const int fap = fast.active_low[i];
+      for (size_t i = 0; i < fast.low.active.size(); ++i) {
+        const int fap = fast.low.active[i];
         const int size = intra ? fast.ranges.intra(fap).size() : fast.ranges.pred(fap).size();
         symbols.low[i] = static_cast<int>(rng() % static_cast<uint32_t>(size));
         ASSERT_TRUE(SymbolToLowLevel(fap, symbols.low[i], intra, fast.ranges, q, slow).ok());

@@ -73,7 +73,8 @@ TEST(Decoder, ResyncSkipsToTheNextPlaneStartCode) {
   opt.plane_start_codes = true;
   opt.fap_quant = 0;
   std::string stream = AsString(testing::EncodeOrDie(track, opt));
-  // Make plane 10's fba_object_mask 3 (body data): bit 1 of the plane after its start code.
+  // Make plane 10's fba_object_mask 0 (a plane with nothing in it): bit 2 of the plane after its
+  // start code.
   size_t found = 0, code_at = 0;
   for (size_t i = 4; i + 3 < stream.size() && found < 2; ++i)
     if (stream[i] == 0 && stream[i + 1] == 0 && stream[i + 2] == 1 && static_cast<uint8_t>(stream[i + 3]) == 0xBB) {
@@ -81,7 +82,7 @@ TEST(Decoder, ResyncSkipsToTheNextPlaneStartCode) {
       code_at = i;
     }
   ASSERT_EQ(found, 2u);
-  stream[code_at + 4] = static_cast<char>(stream[code_at + 4] | 0x40);
+  stream[code_at + 4] = static_cast<char>(stream[code_at + 4] & ~0x20);
 
   const DecodeResult strict = DecodeStream(stream, {.source_name = "r.fba"});
   ASSERT_FALSE(strict.error.ok());

@@ -222,10 +222,13 @@ TEST(HostileStream, MegabyteOfZerosOrOnesAfterTheStartCode) {
   struct Case {
     uint8_t fill;
     const char* error;
+    size_t read;  // what streaming reads before failing
   };
+  // All ones: an intra face + body plane whose skip_frames chain of 15s runs until its sum
+  // passes the cap (2^24 frames, 4473964 bits): a plane that long is buffered whole.
   const Case cases[] = {
-      {0x00, "c.fba: bit 33 (plane 0): fba_object_mask 0: a plane with neither FAPs nor BAPs"},
-      {0xFF, "c.fba: bit 33 (plane 0): fba_object_mask 3 carries body (BAP) data, which is not supported"},
+      {0x00, "c.fba: bit 33 (plane 0): fba_object_mask 0: a plane with neither FAPs nor BAPs", 8192},
+      {0xFF, "c.fba: bit 4473997 (plane 0): number_of_frames_to_skip exceeds 16777216", 561152},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.error);
@@ -235,7 +238,7 @@ TEST(HostileStream, MegabyteOfZerosOrOnesAfterTheStartCode) {
     // Streaming reads only what it needs before failing.
     const auto s = DecodeInChunks(bytes, 4096, Named("c.fba"));
     EXPECT_EQ(s.error.message(), c.error);
-    EXPECT_LE(s.bytes_pushed, 8192u);
+    EXPECT_LE(s.bytes_pushed, c.read);
 
     // With resync the decoder scans the megabyte for a plane start code, finds none and ends
     // with a warning; it keeps only a few bytes while scanning.
@@ -249,7 +252,7 @@ TEST(HostileStream, MegabyteOfZerosOrOnesAfterTheStartCode) {
     EXPECT_TRUE(sl.error.ok());
     EXPECT_EQ(sl.warnings, loose.warnings);
     EXPECT_EQ(sl.bytes_pushed, bytes.size());
-    EXPECT_LE(sl.peak_buffered, 2 * 4096u + 16);
+    EXPECT_LE(sl.peak_buffered, std::max<size_t>(c.read, 2 * 4096u) + 16);
   }
 }
 
