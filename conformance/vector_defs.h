@@ -25,7 +25,13 @@ struct Vector {
   std::string covers;  // what it exercises
   std::vector<uint8_t> bytes;
   bool must_fail = false;
+  // The BAP step table the stream was made with, and must be decoded with (nothing in a stream
+  // says which, fba-bap.md §6.2).
+  BqpTable bqp_table = BqpTable::kReference;
 };
+
+// The body vectors (body_vector_defs.h, included at the end of this file).
+inline void AppendBodyVectors(std::vector<Vector>& out);
 
 inline FapMask MaskOf(std::initializer_list<int> faps) {
   FapMask m;
@@ -315,6 +321,7 @@ inline std::vector<Vector> BuildVectors() {
     int q = 0;
     EncodeJob j{ReadAheadTrack(1801, &q), {}, {}};
     j.options.fap_quant = q;
+    j.options.recode_read_ahead = false;  // keep E's bits: the case itself is what this vector tests
     add("read_ahead.fba", "segment end followed by 22+ zeros (§6.5 read-ahead case; D misreads it)", Encode(j));
   }
   {
@@ -359,11 +366,6 @@ inline std::vector<Vector> BuildVectors() {
     FlipBit(b, 43);  // the marker before group 1's fap_mask_type
     add("fail_marker.fba", "marker bit 0 before fap_mask_type of group 1", b, true);
   }
-  {
-    std::vector<uint8_t> b = good;
-    FlipBit(b, 33);  // fba_object_mask 01 -> 11
-    add("fail_body.fba", "fba_object_mask 3: body (BAP) data", b, true);
-  }
   add("fail_impossible_range.fba", "P range codes that drive FAP 47 out of the 32-bit range", ImpossibleRangeStream(),
       true);
   {
@@ -394,7 +396,10 @@ inline std::vector<Vector> BuildVectors() {
     FlipBit(b, 34);  // fba_object_mask 01 -> 00
     add("fail_object_mask_0.fba", "fba_object_mask 0: neither FAPs nor BAPs", b, true);
   }
+  AppendBodyVectors(out);
   return out;
 }
 
 }  // namespace fba::conformance
+
+#include "conformance/body_vector_defs.h"

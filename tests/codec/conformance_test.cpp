@@ -14,6 +14,7 @@
 #include "conformance/md5.h"
 #include "conformance/vector_defs.h"
 #include "csv_table.h"
+#include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "test_support.h"
@@ -22,8 +23,9 @@ namespace fba::codec {
 namespace {
 
 struct ManifestRow {
-  std::string file, expect, stream_md5, fap_md5, error, covers;
-  size_t frames = 0;
+  std::string file, expect, stream_md5, fap_md5, error, covers, bap_md5;
+  size_t frames = 0, body_frames = 0;
+  BqpTable bqp_table = BqpTable::kReference;
 };
 
 std::vector<ManifestRow> ReadManifest() {
@@ -34,11 +36,12 @@ std::vector<ManifestRow> ReadManifest() {
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     const std::vector<std::string> f = fba::testing::SplitCsvLine(line);
-    if (f.size() != 7) {
+    if (f.size() != 10 || !BqpTableByName(f[9])) {
       ADD_FAILURE() << "bad manifest line: " << line;
       continue;
     }
-    rows.push_back({f[0], f[1], f[2], f[3], f[5], f[6], static_cast<size_t>(std::stoul(f[4]))});
+    rows.push_back({f[0], f[1], f[2], f[3], f[5], f[6], f[7], static_cast<size_t>(std::stoul(f[4])),
+                    static_cast<size_t>(std::stoul(f[8])), *BqpTableByName(f[9])});
   }
   return rows;
 }
@@ -58,12 +61,19 @@ TEST(Conformance, EveryVectorMatchesTheManifest) {
     EXPECT_EQ(conformance::Md5Hex(stream), row.stream_md5);
     DecoderOptions opt;
     opt.source_name = row.file;
+    opt.bqp_table = row.bqp_table;
     const DecodeResult r = DecodeStream(stream, opt);
     EXPECT_EQ(r.track.frames.size(), row.frames);
+    EXPECT_EQ(r.body_track.frames.size(), row.body_frames);
     if (row.expect == "ok") {
       ASSERT_TRUE(r.error.ok()) << r.error.message();
       EXPECT_TRUE(r.end_code);
       EXPECT_EQ(conformance::Md5Hex(WriteFapText(r.track)), row.fap_md5);
+      if (!r.body_track.frames.empty()) {
+        auto text = WriteBapText(r.body_track);
+        ASSERT_TRUE(text.ok()) << text.status().message();
+        EXPECT_EQ(conformance::Md5Hex(text->text), row.bap_md5);
+      }
     } else {
       ASSERT_EQ(row.expect, "fail");
       EXPECT_FALSE(r.error.ok());
@@ -92,9 +102,11 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
     const std::string stream = ReadVector(row.file);
     DecoderOptions opt;
     opt.source_name = row.file;
+    opt.bqp_table = row.bqp_table;
     const DecodeResult whole = DecodeStream(stream, opt);
     StreamDecoder dec(opt);
     std::vector<FapFrame> frames;
+    std::vector<BapFrame> body;
     size_t fed = 0;
     DecodedFrame f;
     Status error;
@@ -105,13 +117,15 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
         break;
       }
       if (*ev == DecodeEvent::kEndOfStream) break;
-      if (*ev == DecodeEvent::kFrame) frames.push_back(FrameForOutput(f));
+      if (*ev == DecodeEvent::kFrame && f.has_face) frames.push_back(FrameForOutput(f));
+      if (*ev == DecodeEvent::kFrame && f.has_body) body.push_back(f.body);
       if (*ev == DecodeEvent::kNeedMoreData) {
         if (fed < stream.size()) dec.Push(std::string_view(stream).substr(fed++, 1));
         else dec.PushEnd();
       }
     }
     EXPECT_EQ(frames, whole.track.frames);
+    EXPECT_EQ(body, whole.body_track.frames);
     EXPECT_EQ(error.message(), whole.error.message());
   }
 }
@@ -153,10 +167,22 @@ TEST(Conformance, ReadAheadVectorNeedsTheRecommendedRule) {
   const FapTrack track = conformance::ReadAheadTrack(1801, &quant);
   EncoderOptions opt;
   opt.fap_quant = quant;
+  opt.recode_read_ahead = false;
   auto enc = EncodeTrack(track, opt);
   ASSERT_TRUE(enc.ok());
   ASSERT_FALSE(enc->warnings.empty());
   EXPECT_NE(enc->warnings[0].find("read-ahead"), std::string::npos) << enc->warnings[0];
+  // By default the encoder codes that last plane intra instead: D then reads every frame.
+  opt.recode_read_ahead = true;
+  auto recoded = EncodeTrack(track, opt);
+  ASSERT_TRUE(recoded.ok());
+  EXPECT_TRUE(recoded->warnings.empty()) << recoded->warnings[0];
+  EXPECT_TRUE(recoded->planes.back().intra);
+  DecoderOptions as_d;
+  as_d.rewind = ArithCoder::Rewind::kReferenceD;
+  const DecodeResult d_reads = DecodeStream(recoded->bytes, as_d);
+  ASSERT_TRUE(d_reads.error.ok()) << d_reads.error.message();
+  EXPECT_EQ(d_reads.track.frames.size(), track.frames.size());
 
   const std::string stream = ReadVector("read_ahead.fba");
   const DecodeResult ours = DecodeStream(stream, {.lr_copy = false});

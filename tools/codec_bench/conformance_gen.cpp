@@ -14,6 +14,7 @@
 #include "codec/decoder.h"
 #include "conformance/md5.h"
 #include "conformance/vector_defs.h"
+#include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir / "vectors");
-  std::string manifest = "file,expect,stream_md5,decoded_fap_md5,frames,error,covers\n";
+  std::string manifest =
+      "file,expect,stream_md5,decoded_fap_md5,frames,error,covers,decoded_bap_md5,body_frames,bqp_table\n";
   int failures = 0;
   for (const fba::conformance::Vector& v : fba::conformance::BuildVectors()) {
     if (v.bytes.empty()) {
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     const std::string stream(v.bytes.begin(), v.bytes.end());
     fba::codec::DecoderOptions opt;
     opt.source_name = v.name;
+    opt.bqp_table = v.bqp_table;
     const fba::codec::DecodeResult r = fba::codec::DecodeStream(stream, opt);
     if (r.error.ok() == v.must_fail) {
       std::fprintf(stderr, "%s: expected %s, got %s\n", v.name.c_str(), v.must_fail ? "an error" : "success",
@@ -55,9 +58,13 @@ int main(int argc, char** argv) {
       ++failures;
     }
     const std::string fap_md5 = r.error.ok() ? fba::conformance::Md5Hex(fba::WriteFapText(r.track)) : "";
+    const std::string bap_md5 = r.error.ok() && !r.body_track.frames.empty()
+                                    ? fba::conformance::Md5Hex(fba::WriteBapText(r.body_track)->text)
+                                    : "";
     manifest += v.name + "," + (v.must_fail ? "fail" : "ok") + "," + fba::conformance::Md5Hex(stream) + "," + fap_md5 +
                 "," + std::to_string(r.track.frames.size()) + "," + CsvQuote(r.error.ok() ? "" : r.error.message()) +
-                "," + CsvQuote(v.covers) + "\n";
+                "," + CsvQuote(v.covers) + "," + bap_md5 + "," + std::to_string(r.body_track.frames.size()) + "," +
+                std::string(fba::BqpTableName(v.bqp_table)) + "\n";
     const fba::Status st = fba::WriteFileAtomic((dir / "vectors" / v.name).string(), stream);
     if (!st.ok()) {
       std::fprintf(stderr, "%s\n", st.message().c_str());
