@@ -53,6 +53,25 @@ PlaneHeader RandomHeader(std::mt19937& rng) {
   return h;
 }
 
+IntraBodyHeader RandomBodyHeader(std::mt19937& rng) {
+  IntraBodyHeader b;
+  b.bap_quant = static_cast<int>(rng() % 32);
+  for (const BapGroupInfo& g : AllBapGroups()) {
+    const int type = std::array{kGroupAbsent, kGroupMask, kGroupAll}[rng() % 3];
+    b.mask_type[static_cast<size_t>(g.number)] = type;
+    for (const uint16_t bap : g.members) b.mask.set(bap - 1u, type == kGroupAll || (type == kGroupMask && rng() % 2));
+  }
+  b.suggested_gender = static_cast<int>(rng() % 2);  // stored and ignored
+  for (int k = 0; k < kNumMinMaxSets; ++k) {
+    b.minmax.present[static_cast<size_t>(k)] = rng() % 2;
+    if (!b.minmax.present[static_cast<size_t>(k)]) continue;
+    for (int bap = 1; bap <= kNumBaps; ++bap)
+      if (b.mask.test(static_cast<size_t>(bap - 1)))
+        b.minmax.codes[static_cast<size_t>(k)][static_cast<size_t>(bap)] = static_cast<uint8_t>(rng() % 32);
+  }
+  return b;
+}
+
 TEST(Syntax, RandomPlaneHeadersRoundTrip) {
   const uint32_t seed = testing::TestSeed();
   std::printf("syntax round trip seed: %u (FBA_TEST_SEED=%u reproduces)\n", seed, seed);
@@ -61,6 +80,11 @@ TEST(Syntax, RandomPlaneHeadersRoundTrip) {
   const std::string name = "t";
   for (int i = 0; i < 2000; ++i) {
     PlaneHeader h = RandomHeader(rng);
+    if (i % 2 == 1) {  // every other one a body-only plane (mask 2): the body's intra header follows
+      h.object_mask = kObjectMaskBaps;
+      h.face = {};
+      if (h.is_intra) h.body = RandomBodyHeader(rng);
+    }
     BitWriter w;
     WriteVisitor wv(w);
     ASSERT_TRUE(VisitPlaneHeader(wv, h).ok());
@@ -75,6 +99,25 @@ TEST(Syntax, RandomPlaneHeadersRoundTrip) {
     EXPECT_EQ(r.position(), written);
     EXPECT_EQ(r.ReadBits(8), 0x5Au);
     ASSERT_EQ(back, h) << "header " << i;
+  }
+}
+
+TEST(Syntax, BodyHeaderAfterFaceDataRoundTrips) {
+  // In a face + body plane the body's intra header is visited on its own, after the face data.
+  std::mt19937 rng(7);
+  const std::string name = "t";
+  for (int i = 0; i < 300; ++i) {
+    IntraBodyHeader h = RandomBodyHeader(rng);
+    BitWriter w;
+    WriteVisitor wv(w);
+    ASSERT_TRUE(VisitIntraBodyHeader(wv, h).ok());
+    BitReader r(w.bytes());
+    ErrorContext ctx{&name, i};
+    ReadVisitor rv(r, ctx);
+    IntraBodyHeader back;
+    ASSERT_TRUE(VisitIntraBodyHeader(rv, back).ok());
+    EXPECT_EQ(r.position(), w.position());
+    ASSERT_EQ(back, h);
   }
 }
 
@@ -131,26 +174,115 @@ TEST(Syntax, MinMaxHasAMarkerEveryFourFapsPerGroup) {
 
 TEST(Syntax, BadFieldsAreNamedWithTheirBitOffset) {
   const std::string name = "x.fba";
-  // is_intra 1, object mask 2 (BAPs only)
-  BitWriter w;
-  w.PutBits(0b110, 3);
-  w.PutBits(0, 16);
-  BitReader r(w.bytes());
   ErrorContext ctx{&name, 4};
-  ReadVisitor v(r, ctx);
-  PlaneHeader h;
-  const Status st = VisitPlaneHeader(v, h);
-  EXPECT_EQ(st.code(), StatusCode::kUnsupported);
-  EXPECT_EQ(st.message(), "x.fba: bit 1 (plane 4): fba_object_mask 2 carries body (BAP) data, which is not supported");
-
   // One byte: intra, mask 1, no frame rate, no time code, no skip; fap_quant needs 5 bits at 6.
   BitWriter t;
   t.PutBits(0b1010'0000, 8);
   BitReader limited(t.bytes());
   ReadVisitor tv(limited, ctx);
+  PlaneHeader h;
   const Status trunc = VisitPlaneHeader(tv, h);
   EXPECT_EQ(trunc.code(), StatusCode::kTruncated);
   EXPECT_EQ(trunc.message(), "x.fba: bit 6 (plane 4): stream ends inside fap_quant");
+  // The same with mask 2: the body's intra header follows the temporal header.
+  BitWriter b;
+  b.PutBits(0b1100'0000, 8);
+  BitReader body(b.bytes());
+  ReadVisitor bv(body, ctx);
+  const Status body_trunc = VisitPlaneHeader(bv, h);
+  EXPECT_EQ(body_trunc.code(), StatusCode::kTruncated);
+  EXPECT_EQ(body_trunc.message(), "x.fba: bit 6 (plane 4): stream ends inside bap_quant");
+}
+
+TEST(Syntax, BodyHeaderSizes) {
+  // fba-bap.md §2.1: every group type 3 with all four sets costs 5 + 72 + 6 + 4 * (83 + 5 * 296)
+  // = 6335 bits; one masked BAP in a type-1 group of 6 (BAP 184, group 19) 441.
+  IntraBodyHeader all;
+  all.mask_type.fill(kGroupAll);
+  all.mask.set();
+  all.minmax.present = {true, true, true, true};
+  EXPECT_EQ(BitsOf([&](WriteVisitor& v) { return VisitIntraBodyHeader(v, all); }), 6335u);
+  EXPECT_EQ(kMaxIntraBodyHeaderBits, 6335u + kNumBaps);
+  IntraBodyHeader one;
+  one.mask.set(183);
+  one.mask_type = ChooseBapMaskTypes(one.mask, false);
+  EXPECT_EQ(one.mask_type[19], kGroupMask);
+  EXPECT_EQ(one.mask_type[18], kGroupAbsent);
+  one.minmax.present = {true, true, true, true};
+  EXPECT_EQ(BitsOf([&](WriteVisitor& v) { return VisitIntraBodyHeader(v, one); }), 441u);
+  // No set sent: no markers at all.
+  one.minmax.present = {};
+  EXPECT_EQ(BitsOf([&](WriteVisitor& v) { return VisitIntraBodyHeader(v, one); }), 441u - 4u * 88u);
+  // A full group is type 3, or type 1 with every bit when asked.
+  BapMask arms;
+  for (const uint16_t bap : BapGroup(6).members) arms.set(bap - 1u);
+  EXPECT_EQ(ChooseBapMaskTypes(arms, false)[6], kGroupAll);
+  EXPECT_EQ(ChooseBapMaskTypes(arms, true)[6], kGroupMask);
+}
+
+TEST(Syntax, BodyMinMaxWalksTheGroupsInCodingOrder) {
+  // Codes in group order, not BAP-number order: BAPs 10 (group 2, j = 2) and 5 (group 3, j = 0)
+  // give BAP 10's code first.
+  IntraBodyHeader h;
+  h.mask.set(9);
+  h.mask.set(4);
+  h.mask_type = ChooseBapMaskTypes(h.mask, false);
+  h.minmax.present = {true, false, false, false};
+  h.minmax.codes[kIntraMax][10] = 0b10101;
+  h.minmax.codes[kIntraMax][5] = 0b00011;
+  BitWriter w;
+  WriteVisitor v(w);
+  ASSERT_TRUE(VisitIntraBodyHeader(v, h).ok());
+  // bap_quant 5, groups 1-3: 3 + (3 + 4) + (3 + 4), groups 4-24: 21 * 3, gender, coding type, flags.
+  const uint64_t set_start = 5 + 3 + 7 + 7 + 21 * 3 + 2 + 4;
+  // Group 1: marker; group 2: marker, then BAP 10's code.
+  uint32_t first = 0, second = 0;
+  for (int b = 0; b < 5; ++b) first = first << 1 | w.BitAt(set_start + 2 + static_cast<uint64_t>(b));
+  for (int b = 0; b < 5; ++b) second = second << 1 | w.BitAt(set_start + 2 + 5 + 1 + static_cast<uint64_t>(b));
+  EXPECT_EQ(first, 0b10101u);
+  EXPECT_EQ(second, 0b00011u);
+  EXPECT_EQ(w.position(), set_start + kBapMinMaxMarkersPerSet + 2 * 5u);
+}
+
+TEST(Syntax, BodyMaskType2AndDctAreRefused) {
+  const std::string name = "b.fba";
+  ErrorContext ctx{&name, 0};
+  IntraBodyHeader h;
+  h.mask_type[3] = kGroupMaskInterpolate;
+  BitWriter w;
+  WriteVisitor wv(w);
+  const Status written = VisitIntraBodyHeader(wv, h);
+  EXPECT_EQ(written.code(), StatusCode::kBitstreamError);
+  EXPECT_NE(written.message().find("bap_mask_type 2 in group 3 is illegal"), std::string::npos) << written.message();
+
+  // bap_quant 1, group 1 type 0, group 2 type 2: the error points at group 2's type field.
+  BitWriter bad;
+  bad.PutBits(1, 5);
+  bad.PutBits(0b100, 3);
+  bad.PutBits(0b110, 3);
+  bad.PutBits(0, 16);
+  BitReader r(bad.bytes());
+  ReadVisitor rv(r, ctx);
+  IntraBodyHeader back;
+  const Status read = VisitIntraBodyHeader(rv, back);
+  EXPECT_EQ(read.code(), StatusCode::kBitstreamError);
+  EXPECT_EQ(read.message(),
+            "b.fba: bit 9 (plane 0): bap_mask_type 2 in group 2 is illegal (the reference decoder exits); expected 0, 1 "
+            "or 3");
+
+  IntraBodyHeader dct;
+  dct.coding_type = 1;
+  dct.suggested_gender = 1;
+  BitWriter d;
+  WriteVisitor dv(d);
+  EXPECT_EQ(VisitIntraBodyHeader(dv, dct).code(), StatusCode::kUnsupported);
+  BitReader dr(d.bytes());
+  ReadVisitor drv(dr, ctx);
+  const Status dct_read = VisitIntraBodyHeader(drv, back);
+  EXPECT_EQ(dct_read.code(), StatusCode::kUnsupported);
+  EXPECT_EQ(dct_read.message(),
+            "b.fba: bit 78 (plane 0): body coding_type 1 (DCT) is not supported; only predictive coding is");
+  EXPECT_EQ(back.suggested_gender, 1);  // read and kept
 }
 
 TEST(Syntax, WriterRejectsFieldsThatDoNotFit) {
