@@ -146,11 +146,12 @@ RangeCodeSets<kSlots> RangeCodesOf(const ChannelPlan<kSlots>& plan, int scaler, 
 //
 // input(i, slot) is frame i's input value, coded(i, slot) a reference to the value it codes
 // (rewritten here); ranges_for(plan) gives the ranges the decoder would hold for a plan's
-// levels. Returns whether any coded value changed (the caller then plans the period again).
+// levels; held[i] says frame i is held for skip_static (its levels stay 0, and it is not
+// coded). Returns whether any coded value changed (the caller then plans the period again).
 template <size_t kSlots, class Input, class Coded, class Bound, class Ranges, class RangesFor>
 bool KeepCheapestLevels(const ChannelPlan<kSlots>& plan, size_t length, Input&& input, Coded&& coded,
                         const std::array<int64_t, kSlots>& step, Bound&& bound, const Ranges& limits,
-                        RangesFor&& ranges_for) {
+                        RangesFor&& ranges_for, const std::vector<bool>& held) {
   constexpr std::array kRules = {LevelRule::kNearest, LevelRule::kTowardZero, LevelRule::kHoldPrevious,
                                  LevelRule::kCommonest};
   using Levels = std::vector<int64_t>;
@@ -172,10 +173,19 @@ bool KeepCheapestLevels(const ChannelPlan<kSlots>& plan, size_t length, Input&& 
     for (size_t r = 0; r < kRules.size(); ++r) {
       by_rule[k][r] = RuleLevels(kRules[r], inputs, s, bound(slot), limits.intra(slot), limits.pred(slot));
       if (by_rule[k][r] == greedy[k]) by_rule[k][r].reset();  // nothing to gain
+      // A rule may not move a held frame: it would cost the plane that skipping it saves.
+      for (size_t i = 1; i < length && by_rule[k][r]; ++i)
+        if (held[i] && (*by_rule[k][r])[i] != 0) by_rule[k][r].reset();
     }
   }
-  auto code_length = [](const auto& ranges, int slot, const Levels& levels) {
-    return PeriodCodeLength(ranges.intra(slot), levels[0], ranges.pred(slot), std::span(levels).subspan(1));
+  std::vector<size_t> coded_p;  // the P frames that will be coded (held ones are skipped)
+  for (size_t i = 1; i < length; ++i)
+    if (!held[i]) coded_p.push_back(i);
+  auto code_length = [&coded_p](const auto& ranges, int slot, const Levels& levels) {
+    Levels p;
+    p.reserve(coded_p.size());
+    for (const size_t i : coded_p) p.push_back(levels[i]);
+    return PeriodCodeLength(ranges.intra(slot), levels[0], ranges.pred(slot), p);
   };
   const auto greedy_ranges = ranges_for(plan);
   std::vector<double> best_bits(slots.size());

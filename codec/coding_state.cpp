@@ -66,6 +66,23 @@ Status FrameToSymbols(const FapFrame& frame, bool intra, CodingState& state, Pla
       state.recon.low, symbols.low.data(), describe);
 }
 
+bool PredictedFrameIsStatic(const FapFrame& frame, const CodingState& state) {
+  if (state.mask.test(0) && frame.viseme.def) return false;
+  if (state.mask.test(1) && (frame.expression.init_face || frame.expression.def)) return false;
+  for (const uint16_t fap : state.low.active)
+    if (LevelForStep(frame.value(fap), false, state.step[fap], state.recon.low[fap]) != 0) return false;
+  const std::array<int, kNumHighLevel> high = HighLevelValues(frame);
+  Reconstruction trial = state.recon;
+  for (int k = 0; k < kNumHighLevel; ++k) {
+    if (!state.mask.test(k <= kVisemeBlend ? 0 : 1)) continue;
+    int symbol = 0;
+    const Status st = HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, state.ranges.high_level_bound(),
+                                        state.fap_quant, trial, symbol);
+    if (!st.ok() || trial.high[static_cast<size_t>(k)] != state.recon.high[static_cast<size_t>(k)]) return false;
+  }
+  return true;
+}
+
 Status HighLevelSymbolsToRecon(const PlaneSymbols& symbols, bool intra, CodingState& state) {
   const int bound = state.ranges.high_level_bound();
   for (int k = 0; k < kNumHighLevel; ++k) {
@@ -113,6 +130,12 @@ Status BodyFrameToSymbols(const BapFrame& frame, bool intra, BodyCodingState& st
   return ChannelValuesToSymbols(
       [&](uint16_t bap) { return int64_t{frame.value(bap)}; }, intra, state.ranges, state.step, state.tables,
       state.recon, symbols.data(), describe);
+}
+
+bool PredictedBodyFrameIsStatic(const BapFrame& frame, const BodyCodingState& state) {
+  for (const uint16_t bap : state.active())
+    if (LevelForStep(frame.value(bap), false, state.step[bap], state.recon[bap]) != 0) return false;
+  return true;
 }
 
 Status BodySymbolsToRecon(const BodySymbols& symbols, bool intra, BodyCodingState& state) {

@@ -37,10 +37,21 @@ std::optional<std::string> SelectOutOfRange(const CodingState& st) {
   return std::nullopt;
 }
 
-// Blend and intensities are output within 0..63. The reconstruction itself may lie just
-// beyond (63 at fap_quant 2 is level 32, reconstructed 64) and stays so in the predictor, which
-// must match the encoder's closed loop; a .fap reader refuses anything outside 0..63.
+// Blend and intensities as a .fap file holds them, within 0..63. D's reconstruction may lie
+// beyond (the top level at fap_quant 2 is 32, reconstructed 64; 65 at 5, 66 at 6) and so does
+// DecodedFrame, which is D's output; a .fap reader refuses anything outside 0..63, so the cap
+// applies only where a frame leaves for a .fap file (FrameForOutput, TrackBuilder).
 int OutputWeight(int reconstructed) { return std::clamp(reconstructed, 0, kMaxHighLevelWeight); }
+
+VisemeParams ForFapFile(VisemeParams v) {
+  v.blend = OutputWeight(v.blend);
+  return v;
+}
+ExpressionParams ForFapFile(ExpressionParams e) {
+  e.intensity1 = OutputWeight(e.intensity1);
+  e.intensity2 = OutputWeight(e.intensity2);
+  return e;
+}
 
 }  // namespace
 
@@ -50,9 +61,97 @@ FapFrame FrameForOutput(const DecodedFrame& decoded) {
   out.mask = decoded.frame.mask | decoded.mirrored;
   for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
     if (out.has(fap)) out.values[static_cast<size_t>(fap - 1)] = decoded.frame.value(fap);
-  if (out.has(1)) out.viseme = decoded.frame.viseme;
-  if (out.has(2)) out.expression = decoded.frame.expression;
+  if (out.has(1)) out.viseme = ForFapFile(decoded.frame.viseme);
+  if (out.has(2)) out.expression = ForFapFile(decoded.frame.expression);
   return out;
+}
+
+namespace {
+
+// Whether filling the slots from `next_slot` up to `until_slot` keeps a track of `frames` frames
+// within kMaxFilledTrackFrames.
+Status CheckFill(int64_t next_slot, int64_t until_slot, size_t frames, const std::string& source_name) {
+  if (until_slot - next_slot > kMaxFilledTrackFrames - static_cast<int64_t>(frames))
+    return OutOfRange(source_name + ": filling the " + std::to_string(until_slot - next_slot) +
+                      " frames skipped from frame slot " + std::to_string(next_slot) + " would take the track past " +
+                      std::to_string(kMaxFilledTrackFrames) + " frames; keep the gaps instead (fba decode --keep-gaps)");
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status TrackBuilder::Repeat(int64_t until_slot, std::vector<FapFrame>& frames, const std::string& source_name) {
+  if (until_slot <= next_slot_) return Status::Ok();
+  FBA_RETURN_IF_ERROR(CheckFill(next_slot_, until_slot, frames.size(), source_name));
+  // A skipped slot shows the held values; the flags belong to the plane that sent them.
+  FapFrame held = last_;
+  held.viseme.def = 0;
+  held.expression.init_face = 0;
+  held.expression.def = 0;
+  for (; next_slot_ < until_slot; ++next_slot_) {
+    held.frame_number = next_slot_;
+    frames.push_back(held);
+  }
+  return Status::Ok();
+}
+
+Status TrackBuilder::Add(const DecodedFrame& decoded, std::vector<FapFrame>& frames, const std::string& source_name) {
+  const int64_t slot = decoded.plane.frame_index;
+  if (options_.fill_skipped && next_slot_ >= 0) FBA_RETURN_IF_ERROR(Repeat(slot, frames, source_name));
+  FapFrame out = FrameForOutput(decoded);
+  if (options_.hold_explicit) {
+    // D holds every FAP it has output; keep them in the mask with those values. FAPs 1 and 2
+    // hold their weights and selects, not the one-plane flags.
+    const FapMask given = out.mask;
+    written_ |= given;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+      if (written_.test(static_cast<size_t>(fap - 1)) && !given.test(static_cast<size_t>(fap - 1)))
+        out.values[static_cast<size_t>(fap - 1)] = decoded.frame.value(fap);
+    if (written_.test(0) && !given.test(0)) {
+      out.viseme = ForFapFile(decoded.frame.viseme);
+      out.viseme.def = 0;
+    }
+    if (written_.test(1) && !given.test(1)) {
+      out.expression = ForFapFile(decoded.frame.expression);
+      out.expression.init_face = 0;
+      out.expression.def = 0;
+    }
+    out.mask = written_;
+  }
+  frames.push_back(out);
+  last_ = out;
+  next_slot_ = slot + 1;
+  return Status::Ok();
+}
+
+Status TrackBuilder::Finish(int64_t frame_slots, std::vector<FapFrame>& frames, const std::string& source_name) {
+  if (!options_.fill_skipped || next_slot_ < 0) return Status::Ok();
+  return Repeat(frame_slots, frames, source_name);
+}
+
+Status BodyTrackBuilder::Add(const DecodedFrame& decoded, std::vector<BapFrame>& frames,
+                             const std::string& source_name) {
+  const int64_t slot = decoded.plane.frame_index;
+  if (fill_skipped_ && next_slot_ >= 0) FBA_RETURN_IF_ERROR(Repeat(slot, frames, source_name));
+  frames.push_back(decoded.body);
+  next_slot_ = slot + 1;
+  return Status::Ok();
+}
+
+Status BodyTrackBuilder::Finish(int64_t frame_slots, std::vector<BapFrame>& frames, const std::string& source_name) {
+  if (!fill_skipped_ || next_slot_ < 0) return Status::Ok();
+  return Repeat(frame_slots, frames, source_name);
+}
+
+Status BodyTrackBuilder::Repeat(int64_t until_slot, std::vector<BapFrame>& frames, const std::string& source_name) {
+  if (until_slot <= next_slot_) return Status::Ok();
+  FBA_RETURN_IF_ERROR(CheckFill(next_slot_, until_slot, frames.size(), source_name));
+  BapFrame held = frames.back();  // a skipped slot shows the held values
+  for (; next_slot_ < until_slot; ++next_slot_) {
+    held.frame_number = next_slot_;
+    frames.push_back(held);
+  }
+  return Status::Ok();
 }
 
 StreamDecoder::StreamDecoder(DecoderOptions options)
@@ -373,7 +472,9 @@ Result<DecodeEvent> StreamDecoder::DecodePlane(DecodedFrame& out) {
 }
 
 void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
-  const int64_t index = next_frame_index_ + h.temporal.frames_to_skip;
+  // D applies a plane's number_of_frames_to_skip after the plane: the frames it skips follow
+  // the plane that carries the count (codec/README.md, "Bitstream facts", 4).
+  const int64_t index = next_frame_index_;
   if (h.is_intra && h.temporal.has_frame_rate) {
     // D takes a body-only plane's frame_rate alone, without seconds/16 and the 1000/1001
     // offset (fba-bap.md §1.2).
@@ -405,7 +506,7 @@ void StreamDecoder::ApplyTiming(const PlaneHeader& h, PlaneInfo& info) {
   info.frames_skipped = h.temporal.frames_to_skip;
   info.frame_rate = fps_;
   info.time_seconds = anchor_time_ + static_cast<double>(index - anchor_index_) / fps_;
-  next_frame_index_ = index + 1;
+  next_frame_index_ = index + 1 + h.temporal.frames_to_skip;
 }
 
 void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) {
@@ -430,10 +531,10 @@ void StreamDecoder::FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out) 
   } else {
     if (st.mask.test(0))
       held_viseme_ = {st.recon.high[kVisemeSelect1], st.recon.high[kVisemeSelect2],
-                      OutputWeight(st.recon.high[kVisemeBlend]), symbols.flags.viseme_def};
+                      st.recon.high[kVisemeBlend], symbols.flags.viseme_def};
     if (st.mask.test(1))
-      held_expression_ = {st.recon.high[kExpressionSelect1], OutputWeight(st.recon.high[kExpressionIntensity1]),
-                          st.recon.high[kExpressionSelect2], OutputWeight(st.recon.high[kExpressionIntensity2]),
+      held_expression_ = {st.recon.high[kExpressionSelect1], st.recon.high[kExpressionIntensity1],
+                          st.recon.high[kExpressionSelect2], st.recon.high[kExpressionIntensity2],
                           symbols.flags.init_face, symbols.flags.expression_def};
   }
   FapFrame& frame = out.frame;
@@ -488,6 +589,8 @@ DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& 
   decoder.Push(bytes);
   decoder.PushEnd();
   DecodedFrame frame;
+  TrackBuilder builder(options.output);
+  BodyTrackBuilder body_builder(options.output);
   for (;;) {
     auto ev = decoder.Next(frame);
     if (!ev.ok()) {
@@ -496,16 +599,25 @@ DecodeResult DecodeStream(std::span<const uint8_t> bytes, const DecoderOptions& 
     }
     if (*ev == DecodeEvent::kEndOfStream) {
       result.end_code = decoder.end_code_seen();
+      result.error = builder.Finish(decoder.frame_slots(), result.track.frames, options.source_name);
+      if (result.error.ok())
+        result.error = body_builder.Finish(decoder.frame_slots(), result.body_track.frames, options.source_name);
       break;
     }
     if (*ev == DecodeEvent::kFrame) {
       if (frame.has_face) {
         if (result.track.frames.empty()) result.track.fps = frame.plane.frame_rate;
-        result.track.frames.push_back(FrameForOutput(frame));
+        if (Status st = builder.Add(frame, result.track.frames, options.source_name); !st.ok()) {
+          result.error = std::move(st);
+          break;
+        }
       }
       if (frame.has_body) {
         if (result.body_track.frames.empty()) result.body_track.fps = frame.plane.frame_rate;
-        result.body_track.frames.push_back(frame.body);
+        if (Status st = body_builder.Add(frame, result.body_track.frames, options.source_name); !st.ok()) {
+          result.error = std::move(st);
+          break;
+        }
       }
       result.frames.push_back(frame);
     }

@@ -21,6 +21,21 @@
 
 namespace fba::codec {
 
+// How decoded planes become the FapTrack a .fap file holds (DecodeResult::track, fba decode).
+// The defaults make a track that Xface, Greta and VREng play as D decodes it.
+struct TrackOutputOptions {
+  // A frame for every frame slot, the slots skip_frames skips included: a skipped slot repeats
+  // the held values (D's output does not change there, its def/init_face flags are 0), so the
+  // frames are numbered 0, 1, 2, ... and play at the stream's rate. false: only the coded
+  // planes, numbered by their frame slots (gaps where the stream skips frames).
+  bool fill_skipped = true;
+  // Once the stream has given a FAP a value (coded, or by D's left/right copy), the FAP stays in
+  // the written mask with D's held value until the track ends, so players that zero a FAP
+  // outside the mask (Xface, Greta) show the face D shows. false: each frame's coded mask plus
+  // its left/right copies only, zeros elsewhere (FrameForOutput).
+  bool hold_explicit = true;
+};
+
 struct DecoderOptions {
   std::string source_name = "<stream>";  // prefix of every error and warning
   bool lr_copy = true;                   // D's left/right mirroring after each plane (§5.5)
@@ -29,6 +44,7 @@ struct DecoderOptions {
   // The BAP step table the stream was made with. Nothing in a stream says which (fba-bap.md
   // §6.2): a stream made with the other decodes without error but 102 BAPs come out scaled.
   BqpTable bqp_table = BqpTable::kReference;
+  TrackOutputOptions output = {};        // how DecodeStream builds DecodeResult::track and body_track
 };
 
 // Warnings a decoder keeps; later ones are counted (dropped_warnings()) and one more line says
@@ -40,7 +56,7 @@ inline constexpr double kDefaultStreamFrameRate = 30.0;
 
 struct PlaneInfo {
   int64_t plane = 0;          // 0-based plane number
-  int64_t frame_index = 0;    // frame slot, counting skipped frames
+  int64_t frame_index = 0;    // frame slot, counting skipped frames (the plane's skips follow it)
   double time_seconds = 0;    // from the frame rate, skips and time codes
   bool intra = false;
   bool start_code = false;    // preceded by a plane start code
@@ -52,7 +68,7 @@ struct PlaneInfo {
   int bap_quant = 0;          // body part (0 in a face-only plane)
   int active_baps = 0;        // coded BAPs
   uint64_t body_bit_offset = 0;  // first bit of the body part (its intra header, or its segment)
-  int64_t frames_skipped = 0;
+  int64_t frames_skipped = 0;  // frame slots skipped after this plane (number_of_frames_to_skip)
   double frame_rate = 0;      // in effect for this plane
   bool defaults_reloaded = false;  // D reloaded its default ranges here (§5.4)
   TemporalHeader temporal;
@@ -67,14 +83,58 @@ struct DecodedFrame {
   // values; 0 outside the mask, as every BapFrame (D holds those BAPs' last values: a consumer
   // that wants them holds them). The frame number is the frame slot, as for faces.
   BapFrame body;
-  FapFrame frame;    // mask = the coded mask; values = D's output (held outside the mask, L/R copies)
+  // D's output: mask = the coded mask; values held outside the mask, L/R copies; viseme_blend
+  // and the expression intensities as D reconstructs them, which can exceed 63 (64 at
+  // fap_quant 2, 65 at 5, 66 at 6) in streams other than ours. FrameForOutput caps them.
+  FapFrame frame;
   FapMask mirrored;  // FAPs outside the mask that received a left/right copy
   PlaneInfo plane;
 };
 
-// The frame as a .fap writer should see it: the coded mask plus the mirrored FAPs, values
-// outside that mask zero.
+// One plane's frame with only what the plane itself gives: the coded mask plus the mirrored
+// FAPs, values outside that mask zero (the reference encoder's reconstruction file keeps the
+// coded mask the same way); weights capped to 0..63, as a .fap file needs them.
 FapFrame FrameForOutput(const DecodedFrame& decoded);
+
+// Skipped slots are filled only while the track stays within this many frames (11.6 hours at
+// 25 frames/s, about 350 MB of frames): a few bits of skip_frames stand for 15 frames each,
+// so a hostile stream could otherwise ask for billions.
+inline constexpr int64_t kMaxFilledTrackFrames = int64_t{1} << 20;
+
+// Turns decoded planes, in order, into the frames of a .fap track (TrackOutputOptions).
+class TrackBuilder {
+ public:
+  explicit TrackBuilder(TrackOutputOptions options = {}) : options_(options) {}
+  // Appends the frames of one plane: with fill_skipped, first the slots skipped since the last
+  // frame appended (repeating it), then the plane's own frame. Fails, appending nothing, when
+  // filling would take the track past kMaxFilledTrackFrames; `source_name` starts the message.
+  Status Add(const DecodedFrame& decoded, std::vector<FapFrame>& frames, const std::string& source_name);
+  // With fill_skipped, appends the slots skipped after the last plane, up to `frame_slots`
+  // (StreamDecoder::frame_slots() at the end of the stream); the same limit applies.
+  Status Finish(int64_t frame_slots, std::vector<FapFrame>& frames, const std::string& source_name);
+
+ private:
+  Status Repeat(int64_t until_slot, std::vector<FapFrame>& frames, const std::string& source_name);
+  TrackOutputOptions options_;
+  FapMask written_;        // hold_explicit: every FAP the stream has given a value so far
+  FapFrame last_;          // the last frame appended
+  int64_t next_slot_ = -1;  // slot of the next frame to append; -1 before the first plane
+};
+
+// The body counterpart: decoded body parts, in order, into the frames of a .bap track. Only
+// fill_skipped applies (a skipped slot repeats the last frame); a body frame already keeps the
+// coded mask of the last intra plane, which is what D holds.
+class BodyTrackBuilder {
+ public:
+  explicit BodyTrackBuilder(TrackOutputOptions options = {}) : fill_skipped_(options.fill_skipped) {}
+  Status Add(const DecodedFrame& decoded, std::vector<BapFrame>& frames, const std::string& source_name);
+  Status Finish(int64_t frame_slots, std::vector<BapFrame>& frames, const std::string& source_name);
+
+ private:
+  Status Repeat(int64_t until_slot, std::vector<BapFrame>& frames, const std::string& source_name);
+  bool fill_skipped_ = true;
+  int64_t next_slot_ = -1;
+};
 
 enum class DecodeEvent { kFrame, kNeedMoreData, kEndOfStream };
 
@@ -95,6 +155,8 @@ class StreamDecoder {
 
   const std::vector<std::string>& warnings() const { return warnings_; }
   double frame_rate() const { return fps_; }
+  // Frame slots so far: every decoded plane's, and the slots its skip_frames skip.
+  int64_t frame_slots() const { return next_frame_index_; }
   bool stream_has_frame_rate() const { return saw_frame_rate_; }
   uint64_t bit_position() const { return pos_; }
   size_t buffered_bytes() const { return buf_.size(); }
@@ -156,11 +218,11 @@ class StreamDecoder {
 };
 
 struct DecodeResult {
-  // Every frame from the first plane with body data on (DecodedFrame::body); fps = that plane's
-  // rate. The stream carries no unit: angle_unit is 1e-5 rad (ISO, [memory]) unless the caller
-  // knows better (fba decode --bap-angle-unit).
+  // BodyTrackBuilder over every frame from the first plane with body data on
+  // (DecodedFrame::body); fps = that plane's rate. The stream carries no unit: angle_unit is
+  // 1e-5 rad (ISO, [memory]) unless the caller knows better (fba decode --bap-angle-unit).
   BapTrack body_track;
-  FapTrack track;  // FrameForOutput of every frame; fps = the first plane's rate (30 if none)
+  FapTrack track;  // TrackBuilder over every frame (options.output); fps = the first plane's rate (30 if none)
   std::vector<DecodedFrame> frames;
   std::vector<std::string> warnings;
   Status error;     // ok, or why decoding stopped (the frames before it are kept)

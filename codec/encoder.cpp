@@ -110,7 +110,7 @@ Status Encoder::EncodeBuffered(bool flush_all) {
     // plane of the stream gets special care), or when flushing.
     const bool known_follow = pending_.size() > plan_.length;
     if (!flush_all && !(plan_.closed && known_follow)) return Status::Ok();
-    if ((has_face() && choosing_face_levels()) || (has_body() && choosing_body_levels())) KeepCheapestLevels();
+    if (choosing_levels()) KeepCheapestLevels();
     bool rewritten = false;
     FBA_RETURN_IF_ERROR(EncodePeriod(/*last_of_stream=*/!known_follow, rewritten));
     if (rewritten) plan_ = PeriodPlan{};  // a P plane became intra: plan again from the period's start
@@ -125,6 +125,7 @@ Status Encoder::ExtendPlan(bool flush_all) {
     // A frame planned again (a new period, a guard intra) starts afresh.
     if (choose_face) f.frame = f.input;
     if (choose_body) f.body = f.body_input;
+    if (choose_face || choose_body) f.pinned_static = false;
     if (plan_.length == 0) {
       // The level choice's intra levels look one frame ahead.
       if ((choose_face || choose_body) && pending_.size() < 2 && !flush_all) return Status::Ok();
@@ -142,7 +143,13 @@ Status Encoder::ExtendPlan(bool flush_all) {
       plan_.closed = true;
       break;
     }
-    if (!PredictedFrameFits(f, choose_face, choose_body)) {
+    // A frame every coded value of which may stay as it is (level 0 admissible everywhere) is
+    // held: skip_static then skips it, which saves a whole plane.
+    if (choose_face || choose_body) {
+      f.pinned_static = hold_frames_ && MayHold(f);
+      if (f.pinned_static) HoldFrame(f);
+    }
+    if (!PredictedFrameFits(f, choose_face && !f.pinned_static, choose_body && !f.pinned_static)) {
       if (choose_face) f.frame = f.input;
       if (choose_body) f.body = f.body_input;
       plan_.closed = true;
@@ -259,15 +266,58 @@ bool Encoder::PredictedFrameFits(PendingFrame& f, bool choose_face, bool choose_
                             plan_.body_recon, plan_.body_limits);
     if (!TryPredictedLevels(plan_.body, f.body, body_steps_, plan_.body_limits, body_trial, body_levels)) return false;
   }
+  // A held frame is skipped, so the adaptive models never see its levels.
   if (has_face()) {
     plan_.face_recon = face_trial;
-    CommitPredictedLevels(plan_.face, face_levels, choosing_face_levels());
+    CommitPredictedLevels(plan_.face, face_levels, choosing_face_levels() && !f.pinned_static);
   }
   if (has_body()) {
     plan_.body_recon = body_trial;
-    CommitPredictedLevels(plan_.body, body_levels, choosing_body_levels());
+    CommitPredictedLevels(plan_.body, body_levels, choosing_body_levels() && !f.pinned_static);
   }
   return true;
+}
+
+bool Encoder::MayHold(const PendingFrame& f) const {
+  if (has_face()) {
+    const FapMask& mask = plan_.face.coded;
+    const FapFrame& input = f.input;
+    if (mask.test(0) && input.viseme.def) return false;
+    if (mask.test(1) && (input.expression.init_face || input.expression.def)) return false;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+      if (!mask.test(static_cast<size_t>(fap - 1))) continue;
+      const int64_t d = int64_t{input.value(fap)} - plan_.face_recon.low[static_cast<size_t>(fap)];
+      if (d > ErrorBound(fap) || -d > ErrorBound(fap)) return false;
+    }
+    // High-level values are quantised plainly: held only where that gives a zero difference.
+    Reconstruction trial = plan_.face_recon;
+    const std::array<int, kNumHighLevel> high = HighLevelValues(input);
+    for (int k = 0; k < kNumHighLevel; ++k) {
+      if (!mask.test(k <= kVisemeBlend ? 0 : 1)) continue;
+      int symbol = 0;
+      if (!HighLevelToSymbol(k, high[static_cast<size_t>(k)], false, plan_.face_limits.high_level_bound(),
+                             options_.fap_quant, trial, symbol)
+               .ok() ||
+          trial.high[static_cast<size_t>(k)] != plan_.face_recon.high[static_cast<size_t>(k)])
+        return false;
+    }
+  }
+  if (has_body()) {
+    bool holds = true;
+    plan_.body.ForEachCoded([&](int bap) {
+      const int64_t d = int64_t{f.body_input.value(bap)} - plan_.body_recon[static_cast<size_t>(bap)];
+      if (d > BodyErrorBound(bap) || -d > BodyErrorBound(bap)) holds = false;
+    });
+    if (!holds) return false;
+  }
+  return true;
+}
+
+void Encoder::HoldFrame(PendingFrame& f) const {
+  if (has_face())
+    plan_.face.ForEachCoded([&](int fap) { ValueAt(f.frame, fap) = plan_.face_recon.low[static_cast<size_t>(fap)]; });
+  if (has_body())
+    plan_.body.ForEachCoded([&](int bap) { ValueAt(f.body, bap) = plan_.body_recon[static_cast<size_t>(bap)]; });
 }
 
 // Whole-period level rules per FAP and per BAP (KeepCheapestLevels of channel_plan.h); when a
@@ -276,6 +326,8 @@ bool Encoder::PredictedFrameFits(PendingFrame& f, bool choose_face, bool choose_
 bool Encoder::KeepCheapestLevels() {
   const size_t length = plan_.length;
   std::vector<PendingFrame> kept(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length));
+  std::vector<bool> held(length);
+  for (size_t i = 0; i < length; ++i) held[i] = pending_[i].pinned_static;
   bool changed = false;
   if (has_face() && choosing_face_levels()) {
     const int q = options_.fap_quant;
@@ -288,7 +340,7 @@ bool Encoder::KeepCheapestLevels() {
     changed |= fba::codec::KeepCheapestLevels(
         plan_.face, length, [&](size_t i, int fap) { return int64_t{pending_[i].input.value(fap)}; },
         [&](size_t i, int fap) -> int32_t& { return ValueAt(pending_[i].frame, fap); }, steps_,
-        [this](int fap) { return ErrorBound(fap); }, plan_.face_limits, ranges_for);
+        [this](int fap) { return ErrorBound(fap); }, plan_.face_limits, ranges_for, held);
   }
   if (has_body() && choosing_body_levels()) {
     auto ranges_for = [&](const ChannelPlan<kNumBaps + 1>& plan) {
@@ -299,7 +351,7 @@ bool Encoder::KeepCheapestLevels() {
     changed |= fba::codec::KeepCheapestLevels(
         plan_.body, length, [&](size_t i, int bap) { return int64_t{pending_[i].body_input.value(bap)}; },
         [&](size_t i, int bap) -> int32_t& { return ValueAt(pending_[i].body, bap); }, body_steps_,
-        [this](int bap) { return BodyErrorBound(bap); }, plan_.body_limits, ranges_for);
+        [this](int bap) { return BodyErrorBound(bap); }, plan_.body_limits, ranges_for, held);
   }
   if (!changed) return false;
   // Plan the period again over the mixed values: every slot fits its own choice's ranges.

@@ -71,18 +71,28 @@ struct EncoderOptions {
   // plane intra instead (fba-bap.md §2.5, §10 item 9: verified with D); a warning remains only
   // where an intra plane has the case. false keeps the plane and only warns (E's bits).
   bool recode_read_ahead = true;
+  // A P frame that would leave every coded value as the frame before it left them (every level
+  // 0, face and body: values within the quantiser's bound, or --max-error, of the held ones;
+  // def/init_face flags 0) is not coded: the plane before it skips it (skip_frames), and the
+  // decoder holds the same values coding it would give. Costs 4 bits per 15 skipped frames
+  // instead of a plane each. On by default: measured never to cost bits (codec/README.md,
+  // "Static frames"). In a face + body stream a frame is skipped only when both parts are static.
+  bool skip_static = true;
   std::string source_name = "<track>";  // prefix of errors ("anger.fap: frame 12: ...")
 };
 
 // Per-frame extras of the frame-at-a-time API.
 struct FrameExtras {
-  int64_t frames_to_skip = 0;  // frame slots skipped after this one (skip_frames, §1.2)
+  // Frame slots skipped after this frame (skip_frames, §1.2; D's semantics: the frames a
+  // plane's count skips follow that plane). A decoder holds this frame's values through them.
+  int64_t frames_to_skip = 0;
   bool force_intra = false;
 };
 
 struct EncodedPlane {
   int64_t frame = 0;        // input frame number (0-based count of AddFrame calls)
   int64_t frame_index = 0;  // frame slot including skipped frames
+  int64_t frames_skipped = 0;  // slots skipped after it (FrameExtras and static frames)
   bool intra = false;
   bool start_code = false;
   uint64_t bit_offset = 0;
@@ -118,6 +128,8 @@ class Encoder {
   // Last P planes (before the end code or a start code) given an empty skip_frames field
   // because a plane that short would let D's peek skip it.
   int padded_planes() const { return padded_planes_; }
+  // Frames not coded because skip_static found them static (each one a skipped frame slot).
+  int64_t static_frames_skipped() const { return skipped_static_; }
   const EncoderOptions& options() const { return options_; }
 
  private:
@@ -128,6 +140,7 @@ class Encoder {
     int64_t number = 0;
     FapFrame input;  // as given; every planning of the frame starts from it
     BapFrame body_input;
+    bool pinned_static = false;  // planned to hold every value (skip_static skips it)
   };
   // The open intra period: how many pending frames it holds, whether it is complete, and per
   // part the level extremes the tight range choice needs (closed-loop, so they match the coding).
@@ -148,11 +161,13 @@ class Encoder {
   // Where the output stood before a period, to write the period again (recode_read_ahead).
   struct Mark {
     uint64_t bits = 0;
-    size_t planes = 0, open_checks = 0, warnings = 0;
+    size_t planes = 0, warnings = 0;
+    std::vector<SegmentEnd> open_checks;
     int64_t next_frame_index = 0;
     bool first_plane = true, last_plane_had_start_code = false;
     uint64_t last_plane_start = 32;
     int read_ahead_cases = 0, emulation_start_codes = 0, padded_planes = 0;
+    int64_t skipped_static = 0;
     CodingState face;
     BodyCodingState body;
   };
@@ -165,7 +180,7 @@ class Encoder {
   bool choosing_face_levels() const { return options_.max_error > 0 || options_.fap_quant > 0; }
   bool choosing_body_levels() const { return options_.bap_quant > 0; }
   int64_t ErrorBound(int fap) const {
-    return std::max<int64_t>(options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
+    return std::max<int64_t>(plain_plan_ ? 0 : options_.max_error, steps_[static_cast<size_t>(fap)] / 2);
   }
   int64_t BodyErrorBound(int bap) const { return body_steps_[static_cast<size_t>(bap)] / 2; }
   Status AddPending(const FapFrame* face, const BapFrame* body, const FrameExtras& extras);
@@ -174,15 +189,28 @@ class Encoder {
   Status PlanFaceIntra(PendingFrame& f, bool choose);
   Status PlanBodyIntra(PendingFrame& f, bool choose);
   bool PredictedFrameFits(PendingFrame& f, bool choose_face, bool choose_body);
+  // Whether the open period's next P frame may hold every coded value (the level-0 value is
+  // admissible for each FAP and BAP; high-level differences 0; no def/init_face flag), and
+  // holding it.
+  bool MayHold(const PendingFrame& f) const;
+  void HoldFrame(PendingFrame& f) const;
+  bool choosing_levels() const {
+    return (has_face() && choosing_face_levels()) || (has_body() && choosing_body_levels());
+  }
   bool KeepCheapestLevels();
   FapMask CodedMask(const FapFrame& frame) const;
   Status EncodePeriod(bool last_of_stream, bool& rewritten);
+  // Writes the planned period, skipping static frames when `skip_static`; the segment ends of
+  // each plane (absolute positions) and the pending frame each plane codes go to the vectors.
+  Status WritePeriod(bool last_of_stream, bool skip_static, std::vector<std::vector<SegmentEnd>>& period_ends,
+                     std::vector<size_t>& plane_frames);
+  bool FrameIsStatic(const PendingFrame& f) const;
   IntraFaceHeader ChooseIntraHeader(const ChannelPlan<kNumFaps + 1>& plan) const;
   IntraBodyHeader ChooseBodyHeader(const ChannelPlan<kNumBaps + 1>& plan) const;
   Status EncodePlane(const PendingFrame& f, bool intra, const IntraFaceHeader& face, const IntraBodyHeader& body,
-                     BitWriter& plane, std::vector<SegmentEnd>& ends, bool empty_skip = false);
+                     int64_t frames_to_skip, BitWriter& plane, std::vector<SegmentEnd>& ends, bool empty_skip = false);
   void AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
-                   bool want_start_code);
+                   bool want_start_code, int64_t frames_to_skip);
   bool MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const;
   Mark MarkOutput() const;
   void RollBack(const Mark& mark);
@@ -205,6 +233,8 @@ class Encoder {
   int64_t next_frame_index_ = 0;  // frame slot of the next plane
   bool finished_ = false;
   bool replanning_ = false;  // planning values whose levels are already chosen: keep them
+  bool hold_frames_ = false;  // planning holds every P frame that may keep its values (MayHold)
+  bool plain_plan_ = false;   // planning as with max_error 0 (a candidate of EncodePeriod)
   bool first_plane_ = true;
   uint64_t last_plane_start_ = 32;
   bool last_plane_had_start_code_ = false;
@@ -215,6 +245,7 @@ class Encoder {
   int read_ahead_recodes_ = 0;
   int emulation_start_codes_ = 0;
   int padded_planes_ = 0;
+  int64_t skipped_static_ = 0;
 };
 
 struct EncodedStream {

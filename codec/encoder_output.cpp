@@ -38,52 +38,83 @@ int WholeFrameRate(double fps) { return static_cast<int>(std::clamp(std::lround(
 
 }  // namespace
 
+// With skip_static the period is written the cheapest of several ways, each measured by
+// writing it and rolling the output back: the plan as made, skipping the frames it leaves
+// static; the same plan with every frame coded (so skipping never costs bits); where levels are
+// chosen, the period planned again holding every frame that may keep its values (level 0
+// admissible everywhere), which the skip then removes; and with --max-error, both plans again
+// as the plain quantiser makes them (so the error-bounded mode, whose freedom the holds spend
+// differently, never costs more than the plain one).
 Status Encoder::EncodePeriod(bool last_of_stream, bool& rewritten) {
   rewritten = false;
   const size_t length = plan_.length;
-  const IntraFaceHeader face = has_face() ? ChooseIntraHeader(plan_.face) : IntraFaceHeader{};
-  const IntraBodyHeader body = has_body() ? ChooseBodyHeader(plan_.body) : IntraBodyHeader{};
+  bool skip = false;
+  if (options_.skip_static) {
+    struct Candidate {
+      PeriodPlan plan;
+      std::vector<PendingFrame> frames;
+      bool skip = true;
+      uint64_t bits = UINT64_MAX;
+    };
+    std::vector<std::vector<SegmentEnd>> ends;
+    std::vector<size_t> plane_frames;
+    auto snapshot = [&](bool skip_frames) {
+      Candidate c{plan_, {pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length)}, skip_frames};
+      const Mark mark = MarkOutput();
+      if (WritePeriod(last_of_stream, skip_frames, ends, plane_frames).ok()) c.bits = out_.position() - mark.bits;
+      RollBack(mark);
+      return c;
+    };
+    std::vector<Candidate> candidates;
+    candidates.push_back(snapshot(true));
+    candidates.push_back(snapshot(false));
+    auto replan = [&](bool hold, bool plain) {
+      const PeriodPlan planned = plan_;
+      const std::vector<PendingFrame> frames(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length));
+      plan_ = PeriodPlan{};
+      plan_.max_length = length;
+      hold_frames_ = hold;
+      plain_plan_ = plain;
+      const Status replanned = ExtendPlan(/*flush_all=*/true);
+      // Holding nothing, the plan is the one already measured (its decisions are the same).
+      const bool any_held = std::any_of(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(plan_.length),
+                                        [](const PendingFrame& f) { return f.pinned_static; });
+      if (replanned.ok() && plan_.length == length && (any_held || plain)) {
+        KeepCheapestLevels();
+        plan_.closed = planned.closed;
+        if (plan_.length == length) candidates.push_back(snapshot(true));
+      }
+      hold_frames_ = plain_plan_ = false;
+      plan_ = planned;
+      std::copy(frames.begin(), frames.end(), pending_.begin());
+    };
+    if (choosing_levels() && length > 1) {
+      replan(/*hold=*/true, /*plain=*/false);
+      if (options_.max_error > 0) {
+        replan(false, true);
+        replan(true, true);
+      }
+    }
+    const Candidate* best = &candidates[0];
+    for (const Candidate& c : candidates)
+      if (c.bits < best->bits) best = &c;  // ties keep the earlier: the plan as made, skipping
+    plan_ = best->plan;
+    std::copy(best->frames.begin(), best->frames.end(), pending_.begin());
+    skip = best->skip;
+  }
   // A period with P planes can be written again, with a P plane made intra, if D would misread
   // one of its segment ends.
   std::optional<Mark> mark;
   if (options_.recode_read_ahead && length > 1) mark = MarkOutput();
   const size_t first_plane = planes_.size();
-  std::vector<std::vector<SegmentEnd>> period_ends(length);  // absolute positions, per plane
-  std::vector<SegmentEnd> ends;
-  for (size_t i = 0; i < length; ++i) {
-    const PendingFrame& f = pending_[i];
-    const bool intra = i == 0;
-    // The plane just before a start code (or before the end code) must reach past D's peek
-    // window; otherwise D's peek at its start finds that code and skips it (fba-bap.md §1.5).
-    const bool guard = !intra && i + 1 == length && (last_of_stream || options_.plane_start_codes);
-    CodingState saved;
-    BodyCodingState saved_body;
-    if (guard) {
-      saved = state_;
-      saved_body = body_state_;
-    }
-    BitWriter plane;
-    ends.clear();
-    FBA_RETURN_IF_ERROR(EncodePlane(f, intra, face, body, plane, ends));
-    if (guard && PeekWindow(out_.position()) == PeekWindow(out_.position() + plane.position())) {
-      // Such a plane has at most 7 bits, so no skip_frames yet: skip_frames with one chunk of
-      // 0 frames (5 bits, no change of timing) carries it past the window (11 bits or more).
-      state_ = std::move(saved);
-      body_state_ = std::move(saved_body);
-      plane = BitWriter{};
-      ends.clear();
-      FBA_RETURN_IF_ERROR(EncodePlane(f, false, face, body, plane, ends, /*empty_skip=*/true));
-      ++padded_planes_;
-    }
-    AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes);
-    const uint64_t body_at = out_.position() - plane.position();  // after any start code
-    for (const SegmentEnd& e : ends) period_ends[i].push_back({body_at + e.bit, e.trailing_zeros});
-  }
+  std::vector<std::vector<SegmentEnd>> period_ends;
+  std::vector<size_t> plane_frames;
+  FBA_RETURN_IF_ERROR(WritePeriod(last_of_stream, skip, period_ends, plane_frames));
   if (mark) {
     const int64_t recode = FirstReadAheadPlane(first_plane, period_ends, last_of_stream);
     if (recode > 0) {
       RollBack(*mark);
-      pending_[static_cast<size_t>(recode)].extras.force_intra = true;
+      pending_[plane_frames[static_cast<size_t>(recode)]].extras.force_intra = true;
       ++read_ahead_recodes_;
       rewritten = true;
       return Status::Ok();
@@ -91,6 +122,68 @@ Status Encoder::EncodePeriod(bool last_of_stream, bool& rewritten) {
   }
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<ptrdiff_t>(length));
   plan_ = PeriodPlan{};
+  return Status::Ok();
+}
+
+bool Encoder::FrameIsStatic(const PendingFrame& f) const {
+  return (!has_face() || PredictedFrameIsStatic(f.frame, state_)) &&
+         (!has_body() || PredictedBodyFrameIsStatic(f.body, body_state_));
+}
+
+Status Encoder::WritePeriod(bool last_of_stream, bool skip_static, std::vector<std::vector<SegmentEnd>>& period_ends,
+                            std::vector<size_t>& plane_frames) {
+  const size_t length = plan_.length;
+  const IntraFaceHeader face = has_face() ? ChooseIntraHeader(plan_.face) : IntraFaceHeader{};
+  const IntraBodyHeader body = has_body() ? ChooseBodyHeader(plan_.body) : IntraBodyHeader{};
+  period_ends.clear();
+  plane_frames.clear();
+  std::vector<SegmentEnd> ends;
+  for (size_t i = 0; i < length;) {
+    const PendingFrame& f = pending_[i];
+    const bool intra = i == 0;
+    // The frames after it that would leave every coded value as it leaves them are not coded:
+    // its skip_frames skips them (D's semantics, the skipped frames follow the plane) and the
+    // decoder holds its values through them, exactly what coding them would give. Whether a
+    // frame is static is known only once this plane's values are in the state: it is tested on
+    // a copy of the plane's coding.
+    int64_t skip = f.extras.frames_to_skip;
+    size_t next = i + 1;
+    CodingState saved = state_;
+    BodyCodingState saved_body = body_state_;
+    if (skip_static && next < length) {
+      BitWriter probe;
+      std::vector<SegmentEnd> probe_ends;
+      FBA_RETURN_IF_ERROR(EncodePlane(f, intra, face, body, skip, probe, probe_ends));
+      while (next < length && FrameIsStatic(pending_[next]) &&
+             skip + 1 + pending_[next].extras.frames_to_skip <= kMaxFramesToSkip)
+        skip += 1 + pending_[next++].extras.frames_to_skip;
+      state_ = saved;
+      body_state_ = saved_body;
+    }
+    // The plane just before a start code (or before the end code) must reach past D's peek
+    // window; otherwise D's peek at its start finds that code and skips it (fba-bap.md §1.5).
+    const bool guard = !intra && next == length && (last_of_stream || options_.plane_start_codes);
+    BitWriter plane;
+    ends.clear();
+    FBA_RETURN_IF_ERROR(EncodePlane(f, intra, face, body, skip, plane, ends));
+    if (guard && PeekWindow(out_.position()) == PeekWindow(out_.position() + plane.position())) {
+      // Such a plane has at most 7 bits, so no skip_frames yet: skip_frames with one chunk of
+      // 0 frames (5 bits, no change of timing) carries it past the window (11 bits or more).
+      state_ = std::move(saved);
+      body_state_ = std::move(saved_body);
+      plane = BitWriter{};
+      ends.clear();
+      FBA_RETURN_IF_ERROR(EncodePlane(f, false, face, body, skip, plane, ends, /*empty_skip=*/true));
+      ++padded_planes_;
+    }
+    AppendPlane(plane, ends, f, intra, intra && options_.plane_start_codes, skip);
+    const uint64_t body_at = out_.position() - plane.position();  // after any start code
+    period_ends.emplace_back();
+    for (const SegmentEnd& e : ends) period_ends.back().push_back({body_at + e.bit, e.trailing_zeros});
+    plane_frames.push_back(i);
+    skipped_static_ += static_cast<int64_t>(next - i - 1);
+    i = next;
+  }
   return Status::Ok();
 }
 
@@ -126,7 +219,7 @@ Encoder::Mark Encoder::MarkOutput() const {
   Mark m;
   m.bits = out_.position();
   m.planes = planes_.size();
-  m.open_checks = open_checks_.size();
+  m.open_checks = open_checks_;
   m.warnings = warnings_.size();
   m.next_frame_index = next_frame_index_;
   m.first_plane = first_plane_;
@@ -135,6 +228,7 @@ Encoder::Mark Encoder::MarkOutput() const {
   m.read_ahead_cases = read_ahead_cases_;
   m.emulation_start_codes = emulation_start_codes_;
   m.padded_planes = padded_planes_;
+  m.skipped_static = skipped_static_;
   m.face = state_;
   m.body = body_state_;
   return m;
@@ -144,9 +238,9 @@ void Encoder::RollBack(const Mark& m) {
   out_.Truncate(m.bits);
   planes_.resize(m.planes);
   warnings_.resize(m.warnings);
-  // The checks still open at the mark were opened before it; a check of the period was either
-  // closed (and is counted in read_ahead_cases_, restored below) or is still open: drop them.
-  std::erase_if(open_checks_, [&](const SegmentEnd& c) { return c.bit > m.bits; });
+  // The checks open at the mark (those the period closed included: they are checked again
+  // against what is written next).
+  open_checks_ = m.open_checks;
   next_frame_index_ = m.next_frame_index;
   first_plane_ = m.first_plane;
   last_plane_had_start_code_ = m.last_plane_had_start_code;
@@ -154,18 +248,20 @@ void Encoder::RollBack(const Mark& m) {
   read_ahead_cases_ = m.read_ahead_cases;
   emulation_start_codes_ = m.emulation_start_codes;
   padded_planes_ = m.padded_planes;
+  skipped_static_ = m.skipped_static;
   state_ = m.face;
   body_state_ = m.body;
 }
 
 Status Encoder::EncodePlane(const PendingFrame& f, bool intra, const IntraFaceHeader& face, const IntraBodyHeader& body,
-                            BitWriter& plane, std::vector<SegmentEnd>& ends, bool empty_skip) {
+                            int64_t frames_to_skip, BitWriter& plane, std::vector<SegmentEnd>& ends,
+                            bool empty_skip) {
   PlaneHeader h;
   h.is_intra = intra;
   h.object_mask = options_.object_mask;
-  h.temporal.skip_frames = f.extras.frames_to_skip > 0 || empty_skip;
-  h.temporal.frames_to_skip = f.extras.frames_to_skip;
-  const int64_t frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  h.temporal.skip_frames = frames_to_skip > 0 || empty_skip;
+  h.temporal.frames_to_skip = frames_to_skip;
+  const int64_t frame_index = next_frame_index_;
   if (intra) {
     // With face data: random-access points (plane start codes) and the first plane carry the
     // frame rate; an intra plane forced mid-stream (mask change, range) keeps the rate D already
@@ -236,7 +332,7 @@ bool Encoder::MayPoseAsStartCode(const BitWriter& plane, uint64_t at) const {
 }
 
 void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends, const PendingFrame& f, bool intra,
-                          bool want_start_code) {
+                          bool want_start_code, int64_t frames_to_skip) {
   const uint64_t at = out_.position();
   bool start_code = want_start_code;
   if (!start_code && MayPoseAsStartCode(plane, at)) {
@@ -258,13 +354,14 @@ void Encoder::AppendPlane(const BitWriter& plane, std::vector<SegmentEnd>& ends,
   for (const SegmentEnd& e : ends) open_checks_.push_back({body + e.bit, e.trailing_zeros});
   EncodedPlane info;
   info.frame = f.number;
-  info.frame_index = next_frame_index_ + f.extras.frames_to_skip;
+  info.frame_index = next_frame_index_;
   info.intra = intra;
   info.start_code = start_code;
   info.bit_offset = at;
   info.bits = out_.position() - at;
+  info.frames_skipped = frames_to_skip;
   planes_.push_back(info);
-  next_frame_index_ = info.frame_index + 1;
+  next_frame_index_ = info.frame_index + 1 + frames_to_skip;
   last_plane_start_ = at;
   last_plane_had_start_code_ = start_code;
   first_plane_ = false;

@@ -52,6 +52,18 @@ inline BapTrack BodyWalk(uint32_t seed, int frames, const BapMask& mask, int32_t
   return t;
 }
 
+// BodyWalk's values, frozen over [first, last] of each hold (skip_static leaves them out).
+inline BapTrack BodyHolds(uint32_t seed, int frames, const BapMask& mask, std::initializer_list<std::pair<int, int>> holds) {
+  BapTrack t = BodyWalk(seed, frames, mask);
+  for (const auto& [first, last] : holds)
+    for (int i = first + 1; i <= last && i < frames; ++i) {
+      const int64_t number = t.frames[static_cast<size_t>(i)].frame_number;
+      t.frames[static_cast<size_t>(i)] = t.frames[static_cast<size_t>(first)];
+      t.frames[static_cast<size_t>(i)].frame_number = number;
+    }
+  return t;
+}
+
 // Groups 1 (type 3), 2, 6, 19 and 20 (type 1) and the rest absent (type 0).
 inline BapMask EveryBapMaskType() { return BapMaskRange(1, 3) | BapMaskOf({4, 14, 32, 38, 42, 181, 184, 186, 190, 208}); }
 // VREng's arms and head (hi.bap, bye.bap): groups that interleave in coding order (§11 item 5).
@@ -274,8 +286,10 @@ inline void AppendBodyVectors(std::vector<Vector>& out) {
       t.frames[i].mask.reset();
       t.frames[i].values.fill(0);
     }
+    BodyEncodeJob j{{}, t, {}, {}};
+    j.options.skip_static = false;  // the empty planes are what this vector is about: code them
     add("body_mask_change_empty.fba", "body: mask changes (intra planes), an empty mask, short P planes before the end",
-        EncodeBody({{}, t, {}, {}}));
+        EncodeBody(j));
   }
   {
     // 13 000 P planes of one BAP with code 31 (3721 P symbols): its P model's total reaches
@@ -284,8 +298,29 @@ inline void AppendBodyVectors(std::vector<Vector>& out) {
     BodyEncodeJob j{{}, t, {}, {}};
     j.options.intra_period = 20000;
     j.options.ranges = RangeChoice::kFull;
+    j.options.skip_static = false;  // every frame a P plane: the model must see 13 000 symbols
     add("body_long_p_run.fba", "body: 13000 P planes of BAP 184 at code 31, the P model halved at 16383",
         EncodeBody(j));
+  }
+  {
+    // skip_static on body planes: holds of 14, 15 and 39 frames (one across an intra plane, one
+    // to the end) are skipped by the plane before them.
+    BodyEncodeJob j{{}, BodyHolds(86, 100, VrengArms(), {{10, 24}, {40, 55}, {60, 99}}), {}, {}};
+    j.options.intra_period = 50;
+    j.options.bap_quant = 2;
+    add("body_skip_static.fba",
+        "body: skip_static skips held body frames: holds of 14, 15 and 39 frames, one across an intra plane, one to "
+        "the end; bap_quant 2",
+        EncodeBody(j));
+  }
+  {
+    // Face + body: a frame is skipped only where both parts hold (frames 31-45); where only
+    // the body holds (11-25) every plane is coded.
+    FapTrack face = HoldTrack(87, 60, MaskRange(3, 18), {{30, 45}});
+    BodyEncodeJob j{face, BodyHolds(88, 60, VrengArms(), {{10, 25}, {30, 45}}), {}, {}};
+    j.options.intra_period = 100;
+    add("face_body_skip_static.fba",
+        "face + body: skip_static skips a frame only where both parts hold (frames 31-45, not 11-25)", EncodeBody(j));
   }
   {
     BodyEncodeJob j{WalkTrack(82, 40, MaskRange(3, 18) | MaskRange(48, 50) | MaskOf({1})), BodyWalk(83, 40, VrengArms()),

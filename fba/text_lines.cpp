@@ -1,5 +1,6 @@
 #include "fba/text_lines.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -175,6 +176,49 @@ std::string ShortestDouble(double value) {
   std::array<char, 32> buf{};
   const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
   return std::string(buf.data(), end);
+}
+
+bool CsvFields::Next(std::string_view& field) {
+  if (done_) return false;
+  size_t start = 0;
+  while (start < rest_.size() && IsBlank(rest_[start])) ++start;
+  size_t end = start;
+  if (start < rest_.size() && rest_[start] == '"') {
+    // A quoted field runs to the closing quote that is not doubled.
+    end = start + 1;
+    while (end < rest_.size()) {
+      if (rest_[end] == '"') {
+        if (end + 1 < rest_.size() && rest_[end + 1] == '"') {
+          end += 2;
+          continue;
+        }
+        break;
+      }
+      ++end;
+    }
+    const size_t close = end;
+    size_t comma = close < rest_.size() ? close + 1 : close;
+    while (comma < rest_.size() && rest_[comma] != ',') ++comma;
+    // Text between the closing quote and the comma stays part of the field (and is then not
+    // a quoted field at all); only a clean "..." loses its quotes.
+    const std::string_view after = Trim(rest_.substr(std::min(close + 1, rest_.size()),
+                                                     comma - std::min(close + 1, rest_.size())));
+    if (close < rest_.size() && after.empty()) {
+      field = rest_.substr(start + 1, close - start - 1);
+    } else {
+      field = Trim(rest_.substr(start, comma - start));
+    }
+    end = comma;
+  } else {
+    while (end < rest_.size() && rest_[end] != ',') ++end;
+    field = Trim(rest_.substr(start, end - start));
+  }
+  if (end >= rest_.size()) {
+    done_ = true;
+  } else {
+    rest_.remove_prefix(end + 1);
+  }
+  return true;
 }
 
 }  // namespace fba::text

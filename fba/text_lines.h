@@ -1,5 +1,6 @@
-// Line and token machinery shared by fba_core's tolerant text readers (.fap, .bap): lines with
-// any line end, whole-line '#' comments, blank-separated tokens, strict number parsing, the
+// Line and token machinery shared by the tolerant text readers of every layer (.fap and .bap in
+// fba_core, landmark CSVs in fba_analysis): lines with any line end, whole-line '#' comments,
+// blank-separated tokens, comma-separated fields, strict number parsing, the
 // common header `version name fps nframes`, and one-line "file:line: ..." diagnostics.
 // Internal to the readers; nothing here allocates per token, so memory follows the text.
 #pragma once
@@ -35,6 +36,19 @@ class Tokens {
 
  private:
   std::string_view rest_;
+};
+
+// Comma-separated fields of one line, each trimmed of surrounding blanks (so both "a,b" and
+// OpenFace's "a, b" read the same). A field wholly enclosed in double quotes loses the quotes
+// and may contain commas; doubled quotes inside are kept as written.
+class CsvFields {
+ public:
+  explicit CsvFields(std::string_view line) : rest_(line), done_(false) {}
+  bool Next(std::string_view& field);
+
+ private:
+  std::string_view rest_;
+  bool done_;
 };
 
 struct TextLine {

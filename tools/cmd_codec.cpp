@@ -1,11 +1,12 @@
 // fba encode / fba decode, and the .fba part of fba info.
 //
 //   fba encode IN.fap -o OUT.fba [--quant Q] [--max-error E] [--intra-period N] [--start-codes]
-//                                [--ranges R] [--mirror-pairs]
-//   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy]
+//                                [--ranges R] [--mirror-pairs] [--skip-static | --no-skip-static]
+//   fba decode IN.fba -o OUT.fap [--resync] [--no-lr-copy] [--keep-gaps] [--coded-mask-only] [--fps F]
 //
 // "-" reads standard input / writes standard output. decode reads its input in chunks and
-// decodes frame by frame as the bytes arrive (a pipe works). Files are written atomically.
+// decodes frame by frame as the bytes arrive (a pipe works). Outputs follow fba/file_io.h:
+// regular files are replaced atomically, FIFOs, devices and symlinks are written in place.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -14,7 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
-#include <random>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,56 +27,6 @@
 
 namespace fba::cli {
 namespace {
-
-// Output written as it is produced: to a temporary file beside the target, renamed over it
-// by Commit(); removed if the command fails first. "-" writes standard output directly.
-class StreamedOutput {
- public:
-  explicit StreamedOutput(const std::string& path) : path_(path) {
-    if (path == "-") {
-      file_ = stdout;
-      return;
-    }
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    temp_ = (dir / ("." + target.filename().string() + ".tmp" + std::to_string(std::random_device{}()))).string();
-    file_ = std::fopen(temp_.c_str(), "wbx");
-    if (!file_) throw CliError(path + ": cannot create output: " + std::strerror(errno));
-  }
-  ~StreamedOutput() {
-    if (file_ && file_ != stdout) {
-      std::fclose(file_);
-      std::remove(temp_.c_str());
-    }
-  }
-  StreamedOutput(const StreamedOutput&) = delete;
-  StreamedOutput& operator=(const StreamedOutput&) = delete;
-
-  void Write(const void* data, size_t size) {
-    if (size > 0 && std::fwrite(data, 1, size, file_) != size)
-      throw CliError(path_ + ": write failed: " + std::strerror(errno));
-  }
-  void Commit() {
-    if (std::fflush(file_) != 0) throw CliError(path_ + ": write failed: " + std::strerror(errno));
-    if (file_ == stdout) return;
-    const int rc = std::fclose(file_);
-    file_ = nullptr;
-    if (rc != 0) {
-      std::remove(temp_.c_str());
-      throw CliError(path_ + ": close failed");
-    }
-    if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-      std::remove(temp_.c_str());
-      throw CliError(path_ + ": cannot rename temporary file into place: " + std::strerror(errno));
-    }
-  }
-
- private:
-  std::string path_;
-  std::string temp_;
-  FILE* file_ = nullptr;
-};
 
 void PrintWarnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
@@ -89,6 +40,7 @@ struct EncodeArgs {
   int intra_period = 1000;
   bool start_codes = false;
   bool mirror_pairs = false;
+  bool skip_static = codec::EncoderOptions{}.skip_static;
   std::string ranges = "tight";
 };
 
@@ -105,6 +57,7 @@ void RunEncode(const EncodeArgs& a) {
   opt.intra_period = a.intra_period;
   opt.plane_start_codes = a.start_codes;
   opt.mirror_pairs = a.mirror_pairs;
+  opt.skip_static = a.skip_static;
   opt.fps = read.track.fps > 0 ? read.track.fps : 25.0;
   opt.source_name = name;
   static const std::map<std::string, codec::RangeChoice> kRanges = {
@@ -113,16 +66,20 @@ void RunEncode(const EncodeArgs& a) {
   opt.ranges = kRanges.at(a.ranges);
 
   auto encoder = ValueOrThrow(codec::Encoder::Create(opt));
-  StreamedOutput out(a.output);
+  // Written as it is produced (a pipe or FIFO reader sees the stream grow); a regular file
+  // appears only when complete.
+  OutputFile out = ValueOrThrow(OutputFile::Open(a.output));
+  auto take = [&] {
+    const std::vector<uint8_t> bytes = encoder.TakeBytes();
+    ThrowIfError(out.Write(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size())));
+  };
   for (const FapFrame& frame : read.track.frames) {
     ThrowIfError(encoder.AddFrame(frame));
-    const std::vector<uint8_t> bytes = encoder.TakeBytes();
-    out.Write(bytes.data(), bytes.size());
+    take();
   }
   ThrowIfError(encoder.Finish());
-  const std::vector<uint8_t> bytes = encoder.TakeBytes();
-  out.Write(bytes.data(), bytes.size());
-  out.Commit();
+  take();
+  ThrowIfError(out.Commit());
   PrintWarnings(encoder.warnings());
 }
 
@@ -131,6 +88,9 @@ struct DecodeArgs {
   std::string output;
   bool resync = false;
   bool no_lr_copy = false;
+  bool keep_gaps = false;
+  bool coded_mask_only = false;
+  std::optional<double> fps;
 };
 
 void RunDecode(const DecodeArgs& a) {
@@ -144,8 +104,13 @@ void RunDecode(const DecodeArgs& a) {
   opt.lr_copy = !a.no_lr_copy;
   opt.resync = a.resync;
   codec::StreamDecoder decoder(opt);
+  codec::TrackOutputOptions output;
+  output.fill_skipped = !a.keep_gaps;
+  output.hold_explicit = !a.coded_mask_only;
+  codec::TrackBuilder builder(output);
   FapTrack track;
   track.name = is_stdin ? "fba" : std::filesystem::path(name).stem().string();
+  size_t planes = 0;
   codec::DecodedFrame frame;
   std::vector<uint8_t> chunk(1 << 16);
   Status failure;
@@ -158,10 +123,12 @@ void RunDecode(const DecodeArgs& a) {
     }
     switch (*ev) {
       case codec::DecodeEvent::kFrame:
-        if (track.frames.empty()) track.fps = frame.plane.frame_rate;
-        track.frames.push_back(codec::FrameForOutput(frame));
+        if (planes++ == 0) track.fps = frame.plane.frame_rate;
+        failure = builder.Add(frame, track.frames, name);
+        done = !failure.ok();
         break;
       case codec::DecodeEvent::kEndOfStream:
+        failure = builder.Finish(decoder.frame_slots(), track.frames, name);
         done = true;
         break;
       case codec::DecodeEvent::kNeedMoreData: {
@@ -181,9 +148,10 @@ void RunDecode(const DecodeArgs& a) {
   if (!is_stdin) ::close(fd);
   PrintWarnings(decoder.warnings());
   if (!failure.ok())
-    throw CliError(failure.message() + " (" + std::to_string(track.frames.size()) +
-                   " frames decoded before it; no output written)");
+    throw CliError(failure.message() + " (" + std::to_string(planes) + " frames decoded before it; no output written)");
   if (track.frames.empty()) throw CliError(name + ": stream holds no frames");
+  if (a.fps) track.fps = *a.fps;
+  PrintWarnings(FapPlayerWarnings(track, a.output == "-" ? "<stdout>" : a.output, "--fps RATE"));
   ThrowIfError(WriteFileAtomic(a.output, WriteFapText(track)));
 }
 
@@ -207,6 +175,10 @@ void AddCodecCommands(CLI::App& app) {
   enc->add_flag("--mirror-pairs", enc_args->mirror_pairs,
                 "leave out right FAPs equal to their left twin; the decoder's left/right copy restores them "
                 "(about a third fewer bits on symmetric tracks; needs a decoder with that copy)");
+  enc->add_flag("--skip-static,!--no-skip-static", enc_args->skip_static,
+                "skip frames that would leave every coded value unchanged (within the quantiser's bound or "
+                "--max-error): the plane before them carries skip_frames and a decoder holds its values; on by "
+                "default (it never costs bits; the decoded track is the same)");
   enc->add_option("--ranges", enc_args->ranges,
                   "min/max choice: tight (smallest codes per period, default), full (code 31), defaults (none sent)")
       ->check(CLI::IsMember({"tight", "full", "defaults"}));
@@ -219,6 +191,18 @@ void AddCodecCommands(CLI::App& app) {
   dec->add_flag("--resync", dec_args->resync, "on a corrupt plane, skip to the next plane start code and go on");
   dec->add_flag("--no-lr-copy", dec_args->no_lr_copy,
                 "do not copy a left/right FAP to its missing twin (on by default, as the reference decoder)");
+  dec->add_flag("--keep-gaps", dec_args->keep_gaps,
+                "write only the coded frames, numbered by their frame slots, so frames the stream skips leave gaps "
+                "(default: a skipped frame repeats the held values and frames are numbered 0, 1, 2, ...; Xface, "
+                "Greta and VREng misplay gaps)");
+  dec->add_flag("--coded-mask-only", dec_args->coded_mask_only,
+                "write each frame's coded mask (plus left/right copies) only (default: a FAP stays in the mask with "
+                "its held value once the stream has given it one, so players that zero masked-out FAPs, like "
+                "Xface and Greta, show the decoder's face)");
+  dec->add_option("--fps", dec_args->fps,
+                  "write this frame rate in the header instead of the stream's (frames are not resampled); e.g. a "
+                  "whole rate for Greta, which reads the rate as an integer")
+      ->check(CLI::Range(1e-3, 1000.0));
   dec->callback([dec_args] { RunDecode(*dec_args); });
 }
 
@@ -228,24 +212,31 @@ void PrintStreamInfo(const std::string& path) {
   opt.source_name = path;
   const codec::DecodeResult r = codec::DecodeStream(bytes, opt);
   std::printf("%s: MPEG-4 FAP stream, %zu bytes\n", path.c_str(), bytes.size());
-  std::printf("%6s %8s %4s %5s %7s %5s %5s %10s\n", "plane", "frame", "type", "start", "bits", "quant", "faps",
-              "time (s)");
+  std::printf("%6s %8s %4s %5s %7s %5s %5s %10s %6s\n", "plane", "frame", "type", "start", "bits", "quant", "faps",
+              "time (s)", "skip");
   int64_t intra = 0;
   uint64_t plane_bits = 0;
   for (const codec::DecodedFrame& f : r.frames) {
     const codec::PlaneInfo& p = f.plane;
     intra += p.intra;
     plane_bits += p.bits;
-    std::printf("%6lld %8lld %4s %5s %7llu %5d %5d %10.3f\n", static_cast<long long>(p.plane),
+    std::printf("%6lld %8lld %4s %5s %7llu %5d %5d %10.3f %6lld\n", static_cast<long long>(p.plane),
                 static_cast<long long>(p.frame_index), p.intra ? "I" : "P", p.start_code ? "yes" : "",
-                static_cast<unsigned long long>(p.bits), p.fap_quant, p.active_faps, p.time_seconds);
+                static_cast<unsigned long long>(p.bits), p.fap_quant, p.active_faps, p.time_seconds,
+                static_cast<long long>(p.frames_skipped));
   }
   PrintWarnings(r.warnings);
-  const size_t frames = r.frames.size();
-  const double fps = frames ? r.frames.front().plane.frame_rate : codec::kDefaultStreamFrameRate;
+  // Frames are frame slots: a plane's skip_frames skips the slots after it (D's semantics).
+  const size_t planes = r.frames.size();
+  const size_t frames = planes ? static_cast<size_t>(r.frames.back().plane.frame_index + 1 +
+                                                     r.frames.back().plane.frames_skipped)
+                               : 0;
+  const double fps = planes ? r.frames.front().plane.frame_rate : codec::kDefaultStreamFrameRate;
   const double total_bits = static_cast<double>(bytes.size()) * 8;
-  std::printf("total: %zu frames (%lld intra, %lld P), %.0f bits", frames, static_cast<long long>(intra),
-              static_cast<long long>(frames - static_cast<size_t>(intra)), total_bits);
+  std::printf("total: %zu frames (%lld intra, %lld P", frames, static_cast<long long>(intra),
+              static_cast<long long>(planes - static_cast<size_t>(intra)));
+  if (frames > planes) std::printf(", %zu skipped", frames - planes);
+  std::printf("), %.0f bits", total_bits);
   if (frames) {
     const double per_frame = total_bits / static_cast<double>(frames);
     std::printf(", %.1f bits/frame (%.1f in planes), %.3f kbit/s at %.3f frames/s", per_frame,

@@ -117,6 +117,7 @@ TEST(BapCorpusCodec, TheReadAheadCaseOfSalutation1IsRecodedIntra) {
     opt.bap_quant = 31;
     opt.ranges = RangeChoice::kFull;
     opt.recode_read_ahead = recode;
+    opt.skip_static = false;  // plane 132 codes frame 132, as in the spec's case
     auto enc = Encoder::Create(opt);
     ASSERT_TRUE(enc.ok());
     for (const BapFrame& f : in.frames) ASSERT_TRUE(enc->AddBodyFrame(f).ok());

@@ -148,10 +148,14 @@ TEST(BodyCodec, RoundTripsWithinHalfAStep) {
               else dec.PushEnd();
               continue;
             }
-            ASSERT_EQ(f.body, r.body_track.frames[frames]) << "frame " << frames;
+            // Planes come at their frame slots; the track repeats the held frame in the slots
+            // skip_static skipped.
+            ASSERT_LT(static_cast<size_t>(f.plane.frame_index), r.body_track.frames.size());
+            ASSERT_EQ(f.body, r.body_track.frames[static_cast<size_t>(f.plane.frame_index)]) << "plane " << frames;
             ++frames;
           }
-          EXPECT_EQ(frames, in.frames.size());
+          EXPECT_EQ(frames, enc->planes.size());
+          EXPECT_EQ(r.body_track.frames.size(), in.frames.size());
         }
       }
     }
