@@ -10,6 +10,7 @@ add_library(fba_codec STATIC
   level_choice.cpp
   encoder.cpp
   encoder_output.cpp
+  track_align.cpp
   decoder.cpp
 )
 target_link_libraries(fba_codec PUBLIC fba_core)

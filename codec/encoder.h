@@ -257,7 +257,7 @@ struct EncodedStream {
 // Encodes a whole track; options.fps is replaced by the track's fps when `use_track_fps`.
 // EncodeTrack: a face stream. EncodeBodyTrack: a body-only stream. EncodeTracks: face + body
 // planes, frame i of each in plane i (the tracks must have as many frames; see
-// AlignBodyToFace).
+// AlignBodyToFace, codec/track_align.h).
 Result<EncodedStream> EncodeTrack(const FapTrack& track, EncoderOptions options, bool use_track_fps = true);
 Result<EncodedStream> EncodeBodyTrack(const BapTrack& track, EncoderOptions options, bool use_track_fps = true);
 Result<EncodedStream> EncodeTracks(const FapTrack& face, const BapTrack& body, EncoderOptions options,

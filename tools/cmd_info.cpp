@@ -21,6 +21,7 @@ struct InfoArgs {
   double fps = 25.0;
   bool fps_given = false;
   std::string bap_angle_unit;  // empty: by the file (unit comment, else version)
+  std::string bqp_table = "reference";  // for an .fba stream's body planes
 };
 
 bool HasExtension(const std::string& path, const std::string& extension) {
@@ -70,13 +71,13 @@ bool HasFbaStartCode(std::string_view bytes) {
 
 void RunInfo(const InfoArgs& args) {
   if (HasFbaExtension(args.path)) {
-    PrintStreamInfo(args.path);
+    PrintStreamInfo(args.path, *BqpTableByName(args.bqp_table));
     return;
   }
   const std::string text = ValueOrThrow(ReadWholeFile(args.path));
   if (HasFbaStartCode(text)) {
     if (args.path == "-") throw CliError("-: an .fba stream on standard input is not supported by info; give its path");
-    PrintStreamInfo(args.path);
+    PrintStreamInfo(args.path, *BqpTableByName(args.bqp_table));
     return;
   }
   if (HasExtension(args.path, ".bap") || (!HasExtension(args.path, ".fap") && LooksLikeBapText(text))) {
@@ -115,6 +116,10 @@ void AddInfoCommand(CLI::App& app) {
                    "unit of a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: "
                    "the file's '# angle unit:' comment, else halfturn for version 3.2 and rad1e5 otherwise")
       ->check(CLI::IsMember({"rad1e5", "halfturn"}));
+  info->add_option("--bqp-table", args->bqp_table,
+                   "BAP step table of an .fba stream's body planes: reference (the reference decoder's, default) or "
+                   "standard; nothing in a stream says which")
+      ->check(CLI::IsMember({"reference", "standard"}));
   info->callback([args, info] {
     args->fps_given = info->count("--fps") > 0;
     RunInfo(*args);

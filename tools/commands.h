@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fba/bap_table.h"
 #include "fba/status.h"
 
 namespace fba::cli {
@@ -34,7 +35,8 @@ void AddDemoCommand(CLI::App& app);        // demo
 void AddRecognizeCommand(CLI::App& app);   // recognize
 void AddAnalyzeCommand(CLI::App& app);     // analyze
 
-// `fba info FILE.fba`: implemented beside the codec commands.
-void PrintStreamInfo(const std::string& path);
+// `fba info FILE.fba`: implemented beside the codec commands. Body planes are decoded with
+// `bqp_table` (not in the stream).
+void PrintStreamInfo(const std::string& path, BqpTable bqp_table = BqpTable::kReference);
 
 }  // namespace fba::cli
