@@ -26,6 +26,8 @@ endfunction()
 
 fba_add_test_binary(test_fba fba fba_core)
 fba_add_test_binary(test_codec codec fba_codec)
+find_package(ZLIB REQUIRED)  # bitrate.csv's body rows are compared with zlib -9 of the .bap text
+target_link_libraries(test_codec PRIVATE ZLIB::ZLIB)
 fba_add_test_binary(test_synthesis synthesis fba_synthesis)
 fba_add_test_binary(test_render render fba_render fba_video)
 fba_add_test_binary(test_cli cli fba_core)

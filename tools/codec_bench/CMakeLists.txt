@@ -1,7 +1,8 @@
 # fba_codec_bench: bitrate and speed of the FAP codec on .fap files (Release builds give the
 # meaningful speed figures). Not part of the test suite: timings never go into tests.
 add_executable(fba_codec_bench main.cpp)
-target_link_libraries(fba_codec_bench PRIVATE fba_codec fba_core)
+find_package(ZLIB REQUIRED)  # bitrate.csv's baseline: zlib -9 of each .bap file's text
+target_link_libraries(fba_codec_bench PRIVATE fba_codec fba_core ZLIB::ZLIB)
 
 # fba_conformance_gen: regenerates conformance/vectors/ and conformance/manifest.csv from
 # conformance/vector_defs.h (see codec/README.md).
