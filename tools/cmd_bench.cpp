@@ -13,6 +13,7 @@
 #include "tools/bench_core.h"
 #include "tools/bench_inputs.h"
 #include "tools/bench_report.h"
+#include "tools/body_bench.h"
 #include "tools/commands.h"
 #include "tools/recognition_bench.h"
 
@@ -29,6 +30,9 @@ struct BenchArgs {
   bool recognition = false;
   std::string corpus, lower_lip = "printed";
   bool no_wheel_blends = false;
+  std::vector<std::string> body_inputs;
+  bool no_body = false, body_only = false;
+  std::string body_csv;
 };
 
 void ParseSize(const std::string& text, bench::BenchOptions& options) {
@@ -70,8 +74,30 @@ void RunRecognitionBench(const BenchArgs& args) {
   if (!args.plot.empty()) Write(args.plot, result.svg, "plot");
 }
 
+// The body rows (tools/body_bench.h): after the face table, or alone with --body-only.
+void RunBodyBench(const BenchArgs& args, bool table) {
+  std::vector<std::string> warnings;
+  std::vector<bench::BodyBenchInput> inputs;
+  if (args.body_inputs.empty()) inputs.push_back(bench::FullBodyInput());
+  else inputs = ValueOrThrow(bench::LoadBodyInputs(args.body_inputs, warnings));
+  for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
+  if (inputs.empty()) throw CliError("--body-input: no .bap files");
+  bench::BodyBenchOptions options;
+  options.timing = !args.no_timing;
+  const std::vector<bench::BodyBenchRow> rows = ValueOrThrow(bench::RunBodyBench(inputs, options));
+  if (table && args.body_csv != "-") {
+    std::printf("\n%s", bench::FormatBodyTable(rows).c_str());
+    std::printf(
+        "\nbody: body-only streams (object mask 2), reference step table; bq: bap_quant; x zlib9: zlib-9 bytes of the "
+        ".bap text / these bytes;\nerr: BAP units over every coded value; deg: the rotations' error in degrees (by the track's angle unit); bound: "
+        "max floor(step / 2); f/s: frames per CPU-second,\none thread, whole-track encode / streaming decode.\n");
+  }
+  if (!args.body_csv.empty()) Write(args.body_csv, bench::BodyCsv(rows), "body CSV");
+}
+
 void RunBench(const BenchArgs& args) {
   if (args.recognition) return RunRecognitionBench(args);
+  if (args.body_only) return RunBodyBench(args, true);
   CheckSweep(args);
   bench::BenchOptions options;
   options.render = !args.no_render;
@@ -111,6 +137,8 @@ void RunBench(const BenchArgs& args) {
   if (!args.csv.empty()) Write(args.csv, bench::FullCsv(result, settings), "CSV");
   if (!args.sizes_csv.empty()) Write(args.sizes_csv, bench::SizesCsv(result, settings), "size CSV");
   if (!args.plot.empty()) Write(args.plot, bench::RatePlotSvg(result, settings), "plot");
+  // Body rows with the default inputs, or for --body-input; not for face files alone.
+  if (!args.no_body && (args.inputs.empty() || !args.body_inputs.empty())) RunBodyBench(args, table);
 }
 
 }  // namespace
@@ -138,6 +166,11 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--lower-lip", args->lower_lip, "with --recognition: printed (default) or physical F5 reading")
       ->check(CLI::IsMember({"printed", "physical"}));
   cmd->add_flag("--no-wheel-blends", args->no_wheel_blends, "with --recognition: match the profiles only");
+  cmd->add_option("--body-input", args->body_inputs,
+                  ".bap files or folders of them for the body rows (default: a synthesized full body, 186 BAPs)");
+  cmd->add_flag("--no-body", args->no_body, "skip the body rows (given -i alone, there are none)");
+  cmd->add_flag("--body-only", args->body_only, "only the body rows");
+  cmd->add_option("--body-csv", args->body_csv, "write the body rows as CSV (- for standard output)");
   cmd->callback([args] { RunBench(*args); });
 }
 

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "csv_table.h"
+#include "fba/bap_file.h"
+#include "fba/file_io.h"
 #include "test_support.h"
 
 namespace fba {
@@ -214,6 +216,56 @@ TEST(CliBenchInputs, BadArgumentsGiveOneLineErrors) {
     EXPECT_EQ(LineCount(r.err), 1u) << args << ": " << r.err;
     EXPECT_NE(r.err.find(needle), std::string::npos) << args << ": " << r.err;
   }
+}
+
+}  // namespace
+}  // namespace fba
+
+namespace fba {
+namespace {
+
+// The body rows: a .bap input through every bap_quant, the baselines, and facts any honest
+// table obeys (each coded row within its quantiser bound; sizes fall as bap_quant rises; the
+// codec beats zlib -9 of the text).
+TEST(CliBenchBody, RowsForABapInputObeyTheBoundsAndBeatZlib) {
+  testing::TempDir tmp;
+  BapTrack t;
+  t.fps = 25;
+  for (int i = 0; i < 60; ++i) {
+    BapFrame f;
+    for (int bap = 1; bap <= kNumStandardBaps; ++bap) f.set(bap, ((i * bap * 97) % 4000 - 2000) * (bap <= 180 ? 10 : 1));
+    t.frames.push_back(f);
+  }
+  ASSERT_TRUE(WriteFileAtomic(tmp.file("walk.bap"), WriteBapText(t)->text).ok());
+  const auto r = RunCli("bench --body-only --no-timing --body-input " + Quoted(tmp.file("walk.bap")) +
+                        " --body-csv " + Quoted(tmp.file("body.csv")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("bq4 i25"), std::string::npos) << r.out;
+  auto table = testing::ParseCsv(Slurp(tmp.file("body.csv")));
+  ASSERT_TRUE(table);
+  ASSERT_EQ(table->rows.size(), 14u);  // 6 bap_quants x 2 intra periods + bap text + zlib9 text
+  double last_bits = 1e18;
+  for (const auto& row : table->rows) {
+    SCOPED_TRACE(row.at("setting"));
+    EXPECT_EQ(row.at("input"), "walk.bap");
+    EXPECT_EQ(row.at("frames"), "60");
+    if (row.at("bap_quant").empty()) continue;
+    EXPECT_EQ(row.at("note"), "");
+    EXPECT_LE(std::stod(row.at("max_error")), std::stod(row.at("quant_bound")));
+    EXPECT_GT(std::stod(row.at("vs_zlib9")), 1.0);
+    EXPECT_GT(std::stod(row.at("max_degrees")), 0.0);
+    if (row.at("intra_period") == "25") {
+      EXPECT_LT(std::stod(row.at("bits")), last_bits);
+      last_bits = std::stod(row.at("bits"));
+    }
+  }
+  EXPECT_TRUE(table->rows.front().at("decode_fps").empty());  // --no-timing
+  // The default input is a full 186-BAP body.
+  const auto d = RunCli("bench --body-only --no-timing --body-csv -");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  auto dt = testing::ParseCsv(d.out);
+  ASSERT_TRUE(dt);
+  EXPECT_EQ(dt->rows.front().at("input"), "synth:body186");
 }
 
 }  // namespace
