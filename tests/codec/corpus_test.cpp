@@ -178,7 +178,7 @@ TEST(Corpus, BitrateNeverGetsWorse) {
 // valid stream can be: the start and end codes (64 bits) and the four min/max sets the first
 // intra plane must send (4 x (83 markers + 5 bits per masked BAP), fba-bap.md §2.1, §2.4) are a
 // floor no encoder goes under, and for vreng/yes.bap (4 frames, one BAP: floor 416 bits, zlib
-// 592) half of zlib is below it.
+// 528) half of zlib is below it.
 TEST(Corpus, VrengBodyStreamsAreHalfOfZlibAtBapQuant4) {
   FBA_REQUIRE_SHARED();
   int files = 0, at_floor = 0;
