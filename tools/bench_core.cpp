@@ -58,28 +58,6 @@ Result<std::string> Inflate(const std::vector<uint8_t>& bytes) {
   return out;
 }
 
-// CPU time of this thread: the machine is shared, so wall time would count other jobs.
-double ThreadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// Frames per second of `fn` coding a whole track of `frames` frames, repeated until both the
-// minimum time and the minimum number of runs are reached.
-template <class F>
-double FramesPerSecond(size_t frames, const BenchOptions& options, F&& fn) {
-  const double start = ThreadSeconds();
-  int runs = 0;
-  double elapsed = 0;
-  do {
-    fn();
-    ++runs;
-    elapsed = ThreadSeconds() - start;
-  } while (elapsed < options.min_timing_seconds || runs < options.min_timing_runs);
-  return elapsed > 0 ? static_cast<double>(frames) * runs / elapsed : kInf;
-}
-
 // What the renderer is asked to show at each frame of a track played with held FAPs.
 std::vector<render::FapValues> PlayedValues(const FapTrack& track, size_t frames) {
   std::vector<render::FapValues> out;
@@ -196,8 +174,11 @@ Status BenchOneInput(const BenchInput& input, const std::vector<BenchSetting>& s
     }
     if (options.timing && setting.timed) {
       const size_t frames = track.frames.size();
-      row.encode_fps = FramesPerSecond(frames, options, [&] { (void)setting.encode(track, input.name); });
-      if (setting.decode) row.decode_fps = FramesPerSecond(frames, options, [&] { (void)setting.decode(*coded); });
+      const double min_s = options.min_timing_seconds;
+      const int min_runs = options.min_timing_runs;
+      row.encode_fps = FramesPerSecond(frames, min_s, min_runs, [&] { (void)setting.encode(track, input.name); });
+      if (setting.decode)
+        row.decode_fps = FramesPerSecond(frames, min_s, min_runs, [&] { (void)setting.decode(*coded); });
     }
     acc.push_back(std::move(a));
     acc_row.push_back(rows.size() - 1);
@@ -230,6 +211,12 @@ Status BenchOneInput(const BenchInput& input, const std::vector<BenchSetting>& s
 }  // namespace
 
 Result<std::vector<uint8_t>> ZlibCompress9(std::string_view bytes) { return Deflate9(bytes); }
+
+double ThreadSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 int64_t QuantiserBound(const FapTrack& track, int fap_quant) {
   FapMask used;

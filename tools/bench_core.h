@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -85,6 +86,25 @@ inline constexpr int kNaiveIntraPeriod = 25;
 // FAP-PSNR peak: 1024 FAP units, one whole FAPU-defining distance (a FAPU is 1/1024 of ES, MNS,
 // ...; for angles 1024 AU = 0.01 rad). FAP-PSNR = 20 log10(1024 / RMS), +inf when RMS = 0.
 inline constexpr double kFapPsnrPeak = 1024;
+
+// CPU time of the calling thread, in seconds (the machine is shared: wall time would count
+// other jobs).
+double ThreadSeconds();
+
+// Frames per CPU-second of `fn` coding a whole track of `frames` frames, repeated until both
+// `min_seconds` and `min_runs` are reached.
+template <class F>
+double FramesPerSecond(size_t frames, double min_seconds, int min_runs, F&& fn) {
+  const double start = ThreadSeconds();
+  int runs = 0;
+  double elapsed = 0;
+  do {
+    fn();
+    ++runs;
+    elapsed = ThreadSeconds() - start;
+  } while (elapsed < min_seconds || runs < min_runs);
+  return elapsed > 0 ? static_cast<double>(frames) * runs / elapsed : std::numeric_limits<double>::infinity();
+}
 
 struct BenchOptions {
   bool render = true;

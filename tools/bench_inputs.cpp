@@ -53,18 +53,25 @@ Result<LoadedInputs> DefaultInputs() {
   return out;
 }
 
+Result<std::vector<std::filesystem::path>> FilesBelow(const std::string& folder, std::string_view extension) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> files;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec) && it->path().extension() == extension) files.push_back(it->path());
+  if (ec) return IoError(folder + ": cannot list the folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 Result<LoadedInputs> LoadInputs(const std::vector<std::string>& paths) {
   namespace fs = std::filesystem;
   LoadedInputs out;
   for (const std::string& path : paths) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
-      std::vector<fs::path> files;
-      for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-           it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".fap") files.push_back(it->path());
-      if (ec) return IoError(path + ": cannot list the folder: " + ec.message());
-      std::sort(files.begin(), files.end());
+      FBA_ASSIGN_OR_RETURN(const std::vector<fs::path> files, FilesBelow(path, ".fap"));
       if (files.empty()) return InvalidArgument(path + ": no .fap files in the folder");
       for (const fs::path& f : files)
         FBA_RETURN_IF_ERROR(AddFile(f.string(), f.lexically_relative(path).generic_string(), out));

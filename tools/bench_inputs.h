@@ -3,7 +3,9 @@
 // .fap files and folders given on the command line.
 #pragma once
 
+#include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fba/status.h"
@@ -28,6 +30,9 @@ inline constexpr const char* kHoldsTimeline =
 // demo.fap (embedded), synth:joy ... synth:surprise (4 s each), synth:mixed (8 s), synth:holds
 // (kHoldsTimeline, 12 s); all 25 fps.
 Result<LoadedInputs> DefaultInputs();
+
+// The regular files below `folder` whose name ends in `extension` (".fap", ".bap"), sorted.
+Result<std::vector<std::filesystem::path>> FilesBelow(const std::string& folder, std::string_view extension);
 
 // Files are read as .fap; a folder contributes every .fap below it (sorted, named by the path
 // relative to the folder).

@@ -1,7 +1,5 @@
 #include "tools/body_bench.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,31 +11,11 @@
 #include "fba/bap_file.h"
 #include "fba/file_io.h"
 #include "tools/bench_core.h"
+#include "tools/bench_inputs.h"
 #include "tools/bench_report.h"
 
 namespace fba::bench {
 namespace {
-
-double ThreadSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// Frames per CPU-second of `fn` over a track of `frames` frames, repeated for at least
-// `min_seconds` and three runs.
-template <class F>
-double FramesPerSecond(size_t frames, double min_seconds, F&& fn) {
-  const double start = ThreadSeconds();
-  int runs = 0;
-  double elapsed = 0;
-  do {
-    fn();
-    ++runs;
-    elapsed = ThreadSeconds() - start;
-  } while (elapsed < min_seconds || runs < 3);
-  return static_cast<double>(frames) * runs / elapsed;
-}
 
 std::string Format(const char* fmt, double v) {
   char buf[64];
@@ -126,12 +104,7 @@ Result<std::vector<BodyBenchInput>> LoadBodyInputs(const std::vector<std::string
   for (const std::string& path : paths) {
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
-      std::vector<fs::path> files;
-      for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-           it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".bap") files.push_back(it->path());
-      if (ec) return IoError(path + ": cannot list the folder: " + ec.message());
-      std::sort(files.begin(), files.end());
+      FBA_ASSIGN_OR_RETURN(const std::vector<fs::path> files, FilesBelow(path, ".bap"));
       for (const fs::path& f : files)
         FBA_RETURN_IF_ERROR(add(f.string(), f.lexically_relative(path).generic_string()));
     } else {
@@ -185,10 +158,10 @@ Result<std::vector<BodyBenchRow>> RunBodyBench(const std::vector<BodyBenchInput>
                                std::to_string(in.track.frames.size()));
         FillErrors(in.track, dec.body_track, *row);
         if (options.timing) {
-          row->encode_fps = FramesPerSecond(row->frames, options.min_timing_seconds,
+          row->encode_fps = FramesPerSecond(row->frames, options.min_timing_seconds, 3,
                                             [&] { (void)codec::EncodeBodyTrack(in.track, opt); });
           row->decode_fps =
-              FramesPerSecond(row->frames, options.min_timing_seconds, [&] { (void)DecodeFrames(enc->bytes); });
+              FramesPerSecond(row->frames, options.min_timing_seconds, 3, [&] { (void)DecodeFrames(enc->bytes); });
         }
       }
     BodyBenchRow* text = row_for("bap text");

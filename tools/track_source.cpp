@@ -83,6 +83,7 @@ class BitstreamReader final : public TrackSource::Reader {
       PrintNewWarnings(decoder_.warnings(), printed_);
       switch (ValueOrThrow(std::move(event))) {
         case codec::DecodeEvent::kFrame:
+          if (!decoded_.has_face) break;  // body planes before any face data: no face to show yet
           if (!have_fps_) fps_ = decoded_.plane.frame_rate;
           have_fps_ = true;
           ThrowIfError(builder_.Add(decoded_, ready_, name_));

@@ -12,6 +12,7 @@
 #include "fba/bap_table.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
+#include "codec/body_test_util.h"
 #include "test_support.h"
 
 namespace fba {
@@ -48,20 +49,6 @@ FapTrack SampleFace(int frames = 40) {
   return t;
 }
 
-// Every value within floor(step / 2) of the input, masks identical.
-void ExpectWithinHalfAStep(const BapTrack& in, const BapTrack& out, int bap_quant, BqpTable table) {
-  ASSERT_EQ(in.frames.size(), out.frames.size());
-  for (size_t i = 0; i < in.frames.size(); ++i) {
-    ASSERT_EQ(in.frames[i].mask, out.frames[i].mask) << "frame " << i;
-    for (int bap = 1; bap <= kNumBaps; ++bap) {
-      if (!in.frames[i].has(bap)) continue;
-      const int64_t bound = BapStep(bap, bap_quant, table) / 2;
-      ASSERT_LE(std::llabs(int64_t{in.frames[i].value(bap)} - out.frames[i].value(bap)), bound)
-          << "frame " << i << " BAP " << bap;
-    }
-  }
-}
-
 BapTrack ReadBapOrDie(const std::string& path) {
   auto r = ReadBapFile(path);
   EXPECT_TRUE(r.ok()) << r.status().message();
@@ -81,7 +68,7 @@ TEST(CliBodyCodec, BodyOnlyRoundTripWithinHalfAStep) {
     ASSERT_EQ(dec.exit_code, 0) << dec.err;
     const BapTrack back = ReadBapOrDie(tmp.file("out.bap"));
     EXPECT_EQ(back.fps, 25.0);
-    ExpectWithinHalfAStep(body, back, q, BqpTable::kReference);
+    codec::ExpectWithinStep(body, back, q, BqpTable::kReference);
   }
   // A body-only stream has no face: asking for a .fap alone fails and writes nothing.
   const auto face_only = RunCli("decode " + Q(tmp.file("s.fba")) + " -o " + Q(tmp.file("out.fap")));
@@ -116,7 +103,7 @@ TEST(CliBodyCodec, FaceAndBodyInOneStreamDecodeToBothTracks) {
   ASSERT_EQ(f->track.frames.size(), face.frames.size());
   for (size_t i = 0; i < face.frames.size(); ++i)  // lossless; FAP 13 gets D's copy of FAP 12
     for (int fap = 3; fap <= 12; ++fap) ASSERT_EQ(f->track.frames[i].value(fap), face.frames[i].value(fap)) << i;
-  ExpectWithinHalfAStep(body, ReadBapOrDie(tmp.file("b.bap")), 1, BqpTable::kReference);
+  codec::ExpectWithinStep(body, ReadBapOrDie(tmp.file("b.bap")), 1, BqpTable::kReference);
 
   // Without --bap-out the body part is not lost silently.
   const auto no_body = RunCli("decode " + Q(tmp.file("both.fba")) + " -o " + Q(tmp.file("f2.fap")));
@@ -162,7 +149,7 @@ TEST(CliBodyCodec, DialectsAndTheStepTable) {
   ASSERT_TRUE(greta.ok()) << greta.status().message();
   EXPECT_EQ(greta->layout.version, "2.1");
   EXPECT_EQ(greta->layout.mask_entries, 295);
-  ExpectWithinHalfAStep(body, greta->track, 1, BqpTable::kStandard);
+  codec::ExpectWithinStep(body, greta->track, 1, BqpTable::kStandard);
   // With the other table the stream still parses, but BAP 184 (64 -> 170) comes out scaled.
   dec = RunCli("decode " + Q(tmp.file("std.fba")) + " -o " + Q(tmp.file("r.bap")));
   ASSERT_EQ(dec.exit_code, 0) << dec.err;

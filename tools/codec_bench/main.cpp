@@ -136,7 +136,9 @@ int main(int argc, char** argv) {
     in.is_body = std::filesystem::path(path).extension() == ".bap";
     if (in.is_body) {
       auto text = fba::ReadWholeFile(path);
-      auto read = text.ok() ? fba::ReadBapText(*text, {.source_name = path}) : fba::Result<fba::BapReadResult>(text.status());
+      fba::BapReadOptions options;
+      options.source_name = path;
+      auto read = text.ok() ? fba::ReadBapText(*text, options) : fba::Result<fba::BapReadResult>(text.status());
       if (!read.ok()) {
         std::fprintf(stderr, "%s\n", read.status().message().c_str());
         return 1;
