@@ -110,7 +110,7 @@ class BodyRawStream {
     codec::AcWriteVisitor coded(w_, nullptr);
     if (object_mask & codec::kObjectMaskFaps) {
       if (intra) face_.ApplyIntraHeader(face_header);
-      codec::PlaneSymbols symbols;
+      codec::PlaneSymbols symbols{};  // a value no range holds leaves its symbol 0, not garbage
       (void)codec::FrameToSymbols(face, intra, face_, symbols, "");
       (void)codec::VisitPlaneData(coded, face_.mask, face_.low.active, intra, face_.models, symbols);
     }
@@ -122,7 +122,7 @@ class BodyRawStream {
         }
         body_.ApplyIntraHeader(body_header);
       }
-      codec::BodySymbols symbols;
+      codec::BodySymbols symbols{};  // fail_body_missing_ranges: BAP 40 has no ranges, its symbol stays 0
       (void)codec::BodyFrameToSymbols(body, intra, body_, symbols, "");
       (void)codec::VisitBodyData(coded, body_.active(), intra, body_.models, symbols);
     }

@@ -45,7 +45,8 @@ constexpr const char* kManifestNotes[] = {
     "# Issue 20 adds body (BAP) vectors and three columns: decoded_bap_md5 (WriteBapText of DecodeResult::body_track),",
     "# body_frames and bqp_table (the BAP step table to decode with: nothing in a stream says which). fail_body.fba",
     "# went: body data is decoded now. The body vectors were made with skip_frames after the plane (issue 18) and",
-    "# skip_static for body planes too.",
+    "# skip_static for body planes too. fail_body_missing_ranges.fba: the symbol of its range-less BAP is 0 (it was",
+    "# an uninitialised value, so the bytes after the error's bit depended on the build).",
 };
 
 }  // namespace
