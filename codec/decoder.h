@@ -1,7 +1,9 @@
-// FAP stream decoder: bytes in, frames out, in constant memory (fba-bitstream.md; D defines
-// the bitstream). Push any chunks of bytes, then pull frames with Next(); a plane is decoded
-// only once enough input is buffered for its worst case, so feeding one byte at a time gives
-// the same frames as feeding the whole stream.
+// FBA stream decoder: bytes in, frames out, in constant memory (fba-bitstream.md for faces,
+// fba-bap.md for bodies; D defines the bitstream). Push any chunks of bytes, then pull frames
+// with Next(); a plane is decoded only once enough input is buffered for its worst case, so
+// feeding one byte at a time gives the same frames as feeding the whole stream. Face planes
+// (object mask 1), body planes (2) and face + body planes (3) may mix in one stream; each part
+// keeps its own state (fba-bap.md §1.4).
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "codec/arith.h"
 #include "codec/coding_state.h"
 #include "codec/syntax.h"
+#include "fba/bap_track.h"
 #include "fba/fap_track.h"
 #include "fba/status.h"
 
@@ -38,7 +41,10 @@ struct DecoderOptions {
   bool lr_copy = true;                   // D's left/right mirroring after each plane (§5.5)
   bool resync = false;                   // on an error, skip to the next plane start code
   ArithCoder::Rewind rewind = ArithCoder::Rewind::kRecommended;  // §6.5 rule (kReferenceD = D)
-  TrackOutputOptions output = {};        // how DecodeStream builds DecodeResult::track
+  // The BAP step table the stream was made with. Nothing in a stream says which (fba-bap.md
+  // §6.2): a stream made with the other decodes without error but 102 BAPs come out scaled.
+  BqpTable bqp_table = BqpTable::kReference;
+  TrackOutputOptions output = {};        // how DecodeStream builds DecodeResult::track and body_track
 };
 
 // Warnings a decoder keeps; later ones are counted (dropped_warnings()) and one more line says
@@ -56,8 +62,12 @@ struct PlaneInfo {
   bool start_code = false;    // preceded by a plane start code
   uint64_t bit_offset = 0;    // first bit of the plane (of its start-code stuffing, if any)
   uint64_t bits = 0;
-  int fap_quant = 0;
+  int object_mask = kObjectMaskFaps;  // 1 face, 2 body, 3 both
+  int fap_quant = 0;          // face part (0 in a body-only plane)
   int active_faps = 0;        // coded FAPs, high-level ones included
+  int bap_quant = 0;          // body part (0 in a face-only plane)
+  int active_baps = 0;        // coded BAPs
+  uint64_t body_bit_offset = 0;  // first bit of the body part (its intra header, or its segment)
   int64_t frames_skipped = 0;  // frame slots skipped after this plane (number_of_frames_to_skip)
   double frame_rate = 0;      // in effect for this plane
   bool defaults_reloaded = false;  // D reloaded its default ranges here (§5.4)
@@ -65,6 +75,14 @@ struct PlaneInfo {
 };
 
 struct DecodedFrame {
+  // Whether the stream has carried face (body) data up to this plane: D's output object of a
+  // part that never had data means nothing (fba-bap.md §3.6), so a track starts at its first plane.
+  bool has_face = false;
+  bool has_body = false;
+  // The body part: the coded mask (that of the last intra plane with body data) and its
+  // values; 0 outside the mask, as every BapFrame (D holds those BAPs' last values: a consumer
+  // that wants them holds them). The frame number is the frame slot, as for faces.
+  BapFrame body;
   // D's output: mask = the coded mask; values held outside the mask, L/R copies; viseme_blend
   // and the expression intensities as D reconstructs them, which can exceed 63 (64 at
   // fap_quant 2, 65 at 5, 66 at 6) in streams other than ours. FrameForOutput caps them.
@@ -101,6 +119,21 @@ class TrackBuilder {
   FapMask written_;        // hold_explicit: every FAP the stream has given a value so far
   FapFrame last_;          // the last frame appended
   int64_t next_slot_ = -1;  // slot of the next frame to append; -1 before the first plane
+};
+
+// The body counterpart: decoded body parts, in order, into the frames of a .bap track. Only
+// fill_skipped applies (a skipped slot repeats the last frame); a body frame already keeps the
+// coded mask of the last intra plane, which is what D holds.
+class BodyTrackBuilder {
+ public:
+  explicit BodyTrackBuilder(TrackOutputOptions options = {}) : fill_skipped_(options.fill_skipped) {}
+  Status Add(const DecodedFrame& decoded, std::vector<BapFrame>& frames, const std::string& source_name);
+  Status Finish(int64_t frame_slots, std::vector<BapFrame>& frames, const std::string& source_name);
+
+ private:
+  Status Repeat(int64_t until_slot, std::vector<BapFrame>& frames, const std::string& source_name);
+  bool fill_skipped_ = true;
+  int64_t next_slot_ = -1;
 };
 
 enum class DecodeEvent { kFrame, kNeedMoreData, kEndOfStream };
@@ -142,6 +175,9 @@ class StreamDecoder {
   void Compact();
   void ApplyTiming(const PlaneHeader& h, PlaneInfo& info);
   void FinishFrame(const PlaneSymbols& symbols, DecodedFrame& out);
+  void FinishBodyFrame(DecodedFrame& out) const;
+  Status DecodeBodyPart(BitReader& r, AcReadVisitor& coded, const ErrorContext& ctx, PlaneHeader& header,
+                        PlaneInfo& info);
 
   DecoderOptions options_;
   std::vector<uint8_t> buf_;
@@ -164,6 +200,11 @@ class StreamDecoder {
   int64_t dropped_warnings_ = 0;
 
   CodingState state_coding_;
+  BodyCodingState body_coding_;
+  BodySymbols body_symbols_;
+  bool face_seen_ = false;
+  bool body_seen_ = false;
+  bool warned_body_rate_ = false;
   VisemeParams held_viseme_;  // D's output of FAPs 1 and 2, held while they are outside the mask
   ExpressionParams held_expression_;
   PlaneSymbols symbols_;
@@ -177,6 +218,10 @@ class StreamDecoder {
 };
 
 struct DecodeResult {
+  // BodyTrackBuilder over every frame from the first plane with body data on
+  // (DecodedFrame::body); fps = that plane's rate. The stream carries no unit: angle_unit is
+  // 1e-5 rad (ISO, [memory]) unless the caller knows better (fba decode --bap-angle-unit).
+  BapTrack body_track;
   FapTrack track;  // TrackBuilder over every frame (options.output); fps = the first plane's rate (30 if none)
   std::vector<DecodedFrame> frames;
   std::vector<std::string> warnings;

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fba/bap_table.h"
 #include "fba/status.h"
 
 namespace fba::cli {
@@ -35,7 +36,8 @@ void AddRecognizeCommand(CLI::App& app);   // recognize
 void AddAnalyzeCommand(CLI::App& app);     // analyze
 void AddConvertCommand(CLI::App& app);     // convert (BVH <-> BAP)
 
-// `fba info FILE.fba`: implemented beside the codec commands.
-void PrintStreamInfo(const std::string& path);
+// `fba info FILE.fba`: implemented beside the codec commands. Body planes are decoded with
+// `bqp_table` (not in the stream).
+void PrintStreamInfo(const std::string& path, BqpTable bqp_table = BqpTable::kReference);
 
 }  // namespace fba::cli

@@ -173,6 +173,7 @@ TEST(PlayerOutput, DecodeOfEveryConformanceVector) {
   for (const auto& entry : fs::directory_iterator(VectorDir())) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("fail_", 0) == 0) continue;
+    if (name.rfind("body_", 0) == 0) continue;  // no face data: no .fap to play
     ExpectDecodePlays(ReadText(entry.path().string()), name);
     ++decoded;
   }

@@ -15,6 +15,7 @@
 #include "codec/decoder.h"
 #include "conformance/md5.h"
 #include "conformance/vector_defs.h"
+#include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 
@@ -41,6 +42,11 @@ constexpr const char* kManifestNotes[] = {
     "# number_of_frames_to_skip now skips the frames after that plane, as the reference decoder D does.",
     "# quant_31.fba: its stream changed with issue 18 (its decoded md5 did not): the encoder now skips static",
     "# frames (skip_static, on by default), 566 -> 552 bytes for the same decoded track.",
+    "# Issue 20 adds body (BAP) vectors and three columns: decoded_bap_md5 (WriteBapText of DecodeResult::body_track),",
+    "# body_frames and bqp_table (the BAP step table to decode with: nothing in a stream says which). fail_body.fba",
+    "# went: body data is decoded now. The body vectors were made with skip_frames after the plane (issue 18) and",
+    "# skip_static for body planes too. fail_body_missing_ranges.fba: the symbol of its range-less BAP is 0 (it was",
+    "# an uninitialised value, so the bytes after the error's bit depended on the build).",
 };
 
 }  // namespace
@@ -54,7 +60,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir / "vectors");
   std::string manifest;
   for (const char* note : kManifestNotes) manifest += std::string(note) + "\n";
-  manifest += "file,expect,stream_md5,decoded_fap_md5,frames,error,covers\n";
+  manifest += "file,expect,stream_md5,decoded_fap_md5,frames,error,covers,decoded_bap_md5,body_frames,bqp_table\n";
   int failures = 0;
   for (const fba::conformance::Vector& v : fba::conformance::BuildVectors()) {
     if (v.bytes.empty()) {
@@ -65,6 +71,7 @@ int main(int argc, char** argv) {
     const std::string stream(v.bytes.begin(), v.bytes.end());
     fba::codec::DecoderOptions opt;
     opt.source_name = v.name;
+    opt.bqp_table = v.bqp_table;
     const fba::codec::DecodeResult r = fba::codec::DecodeStream(stream, opt);
     if (r.error.ok() == v.must_fail) {
       std::fprintf(stderr, "%s: expected %s, got %s\n", v.name.c_str(), v.must_fail ? "an error" : "success",
@@ -72,9 +79,13 @@ int main(int argc, char** argv) {
       ++failures;
     }
     const std::string fap_md5 = r.error.ok() ? fba::conformance::Md5Hex(fba::WriteFapText(r.track)) : "";
+    const std::string bap_md5 = r.error.ok() && !r.body_track.frames.empty()
+                                    ? fba::conformance::Md5Hex(fba::WriteBapText(r.body_track)->text)
+                                    : "";
     manifest += v.name + "," + (v.must_fail ? "fail" : "ok") + "," + fba::conformance::Md5Hex(stream) + "," + fap_md5 +
                 "," + std::to_string(r.track.frames.size()) + "," + CsvQuote(r.error.ok() ? "" : r.error.message()) +
-                "," + CsvQuote(v.covers) + "\n";
+                "," + CsvQuote(v.covers) + "," + bap_md5 + "," + std::to_string(r.body_track.frames.size()) + "," +
+                std::string(fba::BqpTableName(v.bqp_table)) + "\n";
     const fba::Status st = fba::WriteFileAtomic((dir / "vectors" / v.name).string(), stream);
     if (!st.ok()) {
       std::fprintf(stderr, "%s\n", st.message().c_str());
