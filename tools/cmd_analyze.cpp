@@ -14,7 +14,12 @@
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
 #include "fba/render/face_model.h"
+#include "synthesis/recognize.h"
+#include "synthesis/send.h"
+#include "tools/analysis_input.h"
 #include "tools/commands.h"
+#include "tools/recognition_report.h"
+#include "tools/recognizer_options.h"
 #include "tools/track_summary.h"
 
 namespace fba::cli {
@@ -23,38 +28,13 @@ namespace {
 namespace an = fba::analysis;
 
 struct AnalyzeArgs {
-  std::string input, output, method = "fit", format = "auto", neutral, neutral_file, model = "default";
+  std::string input, output;
+  AnalysisArgs analysis;
   std::string frame_report;
-  bool two_d = false, list_faps = false;
-  double fps = 0, smooth = 0;
+  bool list_faps = false;
+  std::string send;  // Figure 1: estimated (default), auto, profile
+  RecognizerArgs recognizer;
 };
-
-an::LandmarkReadOptions ReadOptions(const AnalyzeArgs& args) {
-  an::LandmarkReadOptions options;
-  options.format = *an::LandmarkFormatByName(args.format);
-  options.use_2d = args.two_d;
-  return options;
-}
-
-an::Method MethodOf(const std::string& name) { return name == "table2" ? an::Method::kTable2 : an::Method::kFit; }
-
-// --neutral: a frame number as the input numbers its frames, or "template".
-void ParseNeutral(const std::string& text, an::AnalysisOptions& options) {
-  if (text.empty()) return;
-  if (text == "template") {
-    options.neutral_template = true;
-    return;
-  }
-  size_t used = 0;
-  long long number = 0;
-  try {
-    number = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size()) throw CliError("--neutral '" + text + "': expected a frame number or 'template'");
-  options.neutral_frame = number;
-}
 
 std::string Mark(bool on) { return on ? "  x  " : "  .  "; }
 
@@ -71,7 +51,7 @@ void ListFaps(const AnalyzeArgs& args, const render::FaceModel& model) {
     columns.push_back({"fit " + title, an::EstimableFaps(an::Method::kFit, points, dims, model)});
   };
   if (!args.input.empty()) {
-    const an::PointTrack track = ValueOrThrow(an::ReadLandmarkFile(args.input, ReadOptions(args)));
+    const an::PointTrack track = ValueOrThrow(an::ReadLandmarkFile(args.input, LandmarkOptionsOf(args.analysis)));
     std::vector<FeaturePointId> points;
     for (FeaturePointId id : track.common_points())
       if (!track.is_stand_in(id)) points.push_back(id);
@@ -116,33 +96,41 @@ std::string FrameReport(const an::PointTrack& points, const an::AnalysisResult& 
   return out;
 }
 
-// What goes into the .fap: the estimated track. (Recognition will choose here between the
-// estimate and a recognised profile's FAPs, seed Figure 1.)
-const FapTrack& TrackToWrite(const an::AnalysisResult& result) { return result.track; }
+// What goes into the .fap (the seed's Figure 1): the estimate, or with --send auto|profile the
+// recognised profiles where they are recognised (synthesis/send.h).
+struct Sending {
+  std::optional<synthesis::Recognizer> recognizer;
+  synthesis::TrackRecognition recognition;
+  synthesis::SentTrack sent;
+};
+
+Sending ComposeSent(const AnalyzeArgs& args, const FapTrack& estimate) {
+  Sending out;
+  const synthesis::SendMode mode = *synthesis::ParseSendMode(args.send);
+  if (mode == synthesis::SendMode::kEstimated) {
+    out.sent.track = estimate;
+    return out;
+  }
+  out.recognizer.emplace(BuildRecognizer(args.recognizer));
+  out.recognition = synthesis::RecognizeTrack(estimate, *out.recognizer);
+  synthesis::SendOptions options;
+  options.mode = mode;
+  out.sent = ValueOrThrow(synthesis::ComposeSentTrack(estimate, out.recognition, *out.recognizer, options));
+  return out;
+}
 
 void RunAnalyze(const AnalyzeArgs& args) {
-  const render::FaceModel model = ValueOrThrow(render::LoadModel(args.model));
   if (args.list_faps) {
-    ListFaps(args, model);
+    ListFaps(args, ValueOrThrow(render::LoadModel(args.analysis.model)));
     return;
   }
   if (args.input.empty()) throw CliError("analyze: give the landmark file IN (or --list-faps)");
   if (args.output.empty()) throw CliError("analyze: give -o OUT.fap");
-  an::AnalysisOptions options;
-  options.method = MethodOf(args.method);
-  options.fps = args.fps;
-  options.smooth_seconds = args.smooth;
-  options.model = &model;
-  ParseNeutral(args.neutral, options);
-  const an::PointTrack points = ValueOrThrow(an::ReadLandmarkFile(args.input, ReadOptions(args)));
-  std::optional<an::PointTrack> neutral_points;
-  if (!args.neutral_file.empty()) {
-    if (!args.neutral.empty()) throw CliError("analyze: give --neutral or --neutral-file, not both");
-    neutral_points = ValueOrThrow(an::ReadLandmarkFile(args.neutral_file, ReadOptions(args)));
-    options.neutral_track = &*neutral_points;
-  }
-  const an::AnalysisResult result = ValueOrThrow(an::AnalyzeTrack(points, options));
-  const FapTrack& track = TrackToWrite(result);
+  const AnalysedFile analysed = AnalyseLandmarkFile(args.input, args.analysis);
+  const an::PointTrack& points = analysed.points;
+  const an::AnalysisResult& result = analysed.result;
+  const Sending sending = ComposeSent(args, result.track);
+  const FapTrack& track = sending.sent.track;
   if (!args.frame_report.empty()) ThrowIfError(WriteFileAtomic(args.frame_report, FrameReport(points, result)));
   ThrowIfError(WriteFileAtomic(args.output, WriteFapText(track)));
 
@@ -154,7 +142,9 @@ void RunAnalyze(const AnalyzeArgs& args) {
       ++valid;
       residual += f.residual;
     }
-  out << "fba analyze: wrote " << args.output << " (method " << an::MethodName(options.method) << ")\n";
+  const an::Method method = args.analysis.method == "table2" ? an::Method::kTable2 : an::Method::kFit;
+  out << "fba analyze: wrote " << args.output << " (method " << an::MethodName(method) << ", sends " << args.send
+      << ")\n";
   out << "input       " << args.input << ": " << points.format << "\n";
   out << "frames      " << points.frames.size() << " (" << valid << " estimated, " << points.invalid_rows
       << " without landmarks), " << FormatNumber(track.fps) << " frames/s\n";
@@ -163,6 +153,13 @@ void RunAnalyze(const AnalyzeArgs& args) {
   if (valid > 0) out << ", mean residual " << FormatNumber(std::round(residual / valid * 1000) / 1000) << " ES";
   out << "\n";
   for (const std::string& note : result.notes) out << "note        " << note << "\n";
+  if (args.send != "estimated") {
+    size_t driven = 0;
+    for (double w : sending.sent.profile_weight) driven += w > 0;
+    out << "sent        " << args.send << ": " << sending.sent.timeline.keys.size() << " recognised segment(s) sent as "
+        << "profiles, " << driven << " of " << track.frames.size() << " frames driven by them\n";
+    out << "\n" << RecognitionSummary(args.input, result.track, sending.recognition, *sending.recognizer);
+  }
   TrackOrigin origin;
   origin.source = args.output;
   origin.format = "FAP text, version 2.1 (analysed)";
@@ -180,18 +177,13 @@ void AddAnalyzeCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("analyze", "Estimate a .fap track from facial landmarks (OpenFace, py-feat, points CSV)");
   cmd->add_option("input", args->input, "landmark CSV: OpenFace 2.x, py-feat, or frame,point,x,y[,z] ('-' for stdin)");
   cmd->add_option("-o,--output", args->output, "output .fap file ('-' for standard output)");
-  cmd->add_option("--method", args->method, "fit (default: the face model's rig) or table2 (the seed's 15 features)")
-      ->check(CLI::IsMember({"fit", "table2"}));
-  cmd->add_option("--format", args->format, "input format: auto (from the header), openface, py-feat, points")
-      ->check(CLI::IsMember({"auto", "openface", "py-feat", "points"}));
-  cmd->add_flag("--2d", args->two_d, "use the 2-D image landmarks (OpenFace x_i/y_i; points CSV px/py)");
-  cmd->add_option("--neutral", args->neutral, "neutral face: a frame number as the input numbers it, or 'template'");
-  cmd->add_option("--neutral-file", args->neutral_file, "neutral face from another landmark file (its most neutral frame)");
-  cmd->add_option("--fps", args->fps, "output frame rate (default: from the input's timestamps, else 25)")
-      ->check(CLI::Range(0.01, 1000.0));
-  cmd->add_option("--smooth", args->smooth, "temporal smoothing: Gaussian sigma in seconds (default 0 = off)")
-      ->check(CLI::Range(0.0, 60.0));
-  cmd->add_option("--model", args->model, "face model of the fit: 'default' or a Candide-3 .wfm file");
+  AddAnalysisOptions(cmd, args->analysis, true);
+  args->send = "estimated";
+  cmd->add_option("--send", args->send,
+                  "what the .fap carries (the seed's Figure 1): estimated (default: the estimated FAPs), auto (the "
+                  "recognised profile where one is recognised, the estimate elsewhere), profile (the profiles only)")
+      ->check(CLI::IsMember({"auto", "profile", "estimated"}));
+  AddRecognizerOptions(cmd, args->recognizer);
   cmd->add_option("--frame-report", args->frame_report, "write per-frame validity, confidence and residual as CSV");
   cmd->add_flag("--list-faps", args->list_faps, "print which FAPs each method estimates (for IN, or the usual layouts)");
   cmd->callback([args] { RunAnalyze(*args); });

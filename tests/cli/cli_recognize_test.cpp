@@ -100,7 +100,7 @@ TEST(CliRecognize, BadInputFailsWithOneLine) {
       {"recognize '" + fap + "' --threshold 1.5", "threshold: expected a belief in [0, 1], found 1.5"},
       {"recognize '" + fap + "' --threshold -0.2", "threshold: expected a belief in [0, 1], found -0.2"},
       {"recognize '" + fap + "' --profiles '" + bad + "'", bad + ":2: LOW and HIGH must be numbers"},
-      {"recognize '" + landmarks + "'", "needs the feature-point analysis"},
+      {"recognize '" + landmarks + "'", landmarks + ":"},  // analysed first: the reader's error
       {"recognize '" + broken + "'", broken + ":2:"},
       {"recognize '" + tmp.file("missing.fap") + "'", "missing.fap"},
   };

@@ -1,0 +1,44 @@
+// The landmark-analysis options that `fba analyze`, `fba recognize IN.csv` and `fba demo
+// --analysis` share, and the one function that turns a landmark CSV into the estimated FAP track
+// with them (fba/analysis/analyze.h does the work).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "fba/analysis/analyze.h"
+#include "fba/analysis/landmark_csv.h"
+#include "fba/analysis/point_track.h"
+#include "fba/render/face_model.h"
+
+namespace fba::cli {
+
+struct AnalysisArgs {
+  std::string method = "fit", format = "auto", neutral, neutral_file, model = "default";
+  bool two_d = false;
+  double fps = 0, smooth = 0;  // fps: the output's frame rate, 0 = from the input
+};
+
+// --method, --format, --2d, --neutral, --neutral-file, --smooth, --model (and --fps when asked:
+// `fba recognize` keeps --fps for a headerless .fap).
+void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps);
+
+analysis::LandmarkReadOptions LandmarkOptionsOf(const AnalysisArgs& args);
+
+struct AnalysedFile {
+  render::FaceModel model;
+  analysis::PointTrack points;
+  analysis::AnalysisResult result;
+};
+
+// Reads the landmark file and estimates its FAP track; throws CliError with the reader's or the
+// analysis' one-line message.
+AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& args);
+
+// True when a path names a landmark CSV (by its extension .csv, any case): the inputs `fba
+// recognize` hands to the analysis first.
+bool IsLandmarkCsvPath(const std::string& path);
+
+}  // namespace fba::cli

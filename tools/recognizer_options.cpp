@@ -1,0 +1,46 @@
+#include "tools/recognizer_options.h"
+
+#include "fba/file_io.h"
+#include "synthesis/profile.h"
+#include "synthesis/text_lines.h"
+#include "tools/commands.h"
+#include "tools/track_summary.h"
+
+namespace fba::cli {
+
+namespace syn = fba::synthesis;
+
+void AddRecognizerOptions(CLI::App* cmd, RecognizerArgs& args) {
+  cmd->add_option("--profiles", args.profile_files, "profile file(s) adding or replacing profiles (synthesis/README.md)");
+  cmd->add_option("--words", args.word_files, "word file(s) adding or overriding emotion words");
+  cmd->add_option("--threshold", args.threshold,
+                  "belief below which a frame is 'none', 0..1 (default " +
+                      FormatNumber(syn::kDefaultRecognitionThreshold) + ", chosen in synthesis/README.md)");
+  cmd->add_option("--hysteresis", args.hysteresis,
+                  "seconds a new label must hold before it starts a segment (default 0.1, at least 2 frames)");
+  cmd->add_option("--angles", args.angles, "which words belong to a category: whissell (default) or grid angles")
+      ->check(CLI::IsMember({"whissell", "grid"}));
+  cmd->add_option("--lower-lip", args.lower_lip,
+                  "Table 3's raise_b_midlip sign: printed (default) or physical (synthesis/README.md)")
+      ->check(CLI::IsMember({"printed", "physical"}));
+  cmd->add_flag("--no-wheel-blends", args.no_wheel_blends,
+                "match the profiles only, not the blends of neighbouring archetypes");
+}
+
+syn::Recognizer BuildRecognizer(const RecognizerArgs& args) {
+  syn::ProfileSet profiles(args.lower_lip == "physical" ? syn::LowerLipReading::kPhysical
+                                                       : syn::LowerLipReading::kAsPrinted);
+  syn::WordTable words;
+  for (const std::string& path : args.profile_files)
+    ThrowIfError(profiles.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
+  for (const std::string& path : args.word_files)
+    ThrowIfError(words.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
+  syn::RecognizerOptions options;
+  if (args.threshold) options.threshold = *args.threshold;
+  options.hysteresis_seconds = args.hysteresis;
+  options.wheel_blends = !args.no_wheel_blends;
+  options.angles = args.angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
+  return ValueOrThrow(syn::Recognizer::Create(profiles, words, options));
+}
+
+}  // namespace fba::cli
