@@ -7,6 +7,8 @@ find_package(ZLIB REQUIRED)  # bench baseline: the .fap text through zlib level 
 file(GLOB FBA_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(fba ${FBA_CLI_SOURCES})
 target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fba_video fba_analysis CLI11::CLI11 ZLIB::ZLIB)
+# fba bench --recognition poses feature points as the analysis benchmark does (tools/analysis_bench).
+target_link_libraries(fba PRIVATE fba_analysis_harness)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
 
 # tools/data/demo.fap is compiled into the binary (`fba demo` must run from any folder);

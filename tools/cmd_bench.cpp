@@ -29,6 +29,8 @@ struct BenchArgs {
   bool recognition = false;
   std::string corpus, lower_lip = "printed";
   bool no_wheel_blends = false;
+  std::string loop = "all";
+  bool check = false;
 };
 
 void ParseSize(const std::string& text, bench::BenchOptions& options) {
@@ -55,16 +57,24 @@ void Write(const std::string& path, const std::string& text, const char* what) {
 
 // `fba bench --recognition`: the recognition benchmark (tools/recognition_bench.h).
 void RunRecognitionBench(const BenchArgs& args) {
-  bench::RecognitionBenchOptions options;
+  bench::RecognitionBenchOptions options = args.check ? bench::CheckOptions() : bench::RecognitionBenchOptions{};
   options.corpus_dir = args.corpus;
-  options.timing = !args.no_timing;
+  options.timing = options.timing && !args.no_timing;
   options.wheel_blends = !args.no_wheel_blends;
+  if (args.check && args.loop != "all") throw CliError("bench: --check runs the points loop's check set; leave out --loop");
+  if (args.loop == "fap-units") options.paths = {bench::LoopPath::kFapUnits};
+  if (args.loop == "points") options.paths = {bench::LoopPath::kPoints};
   options.lower_lip =
       args.lower_lip == "physical" ? synthesis::LowerLipReading::kPhysical : synthesis::LowerLipReading::kAsPrinted;
   const bench::RecognitionBenchResult result = ValueOrThrow(bench::RunRecognitionBench(options));
   if (args.csv != "-" && args.plot != "-") {
     std::fputs(result.report.c_str(), stdout);
+    if (result.points_chosen_threshold >= 0)
+      std::printf("the threshold rule on the points loop's calibration picks %.3f\n", result.points_chosen_threshold);
     if (options.timing) std::printf("speed: %.0f frames/s (Recognizer::Recognize, one thread, CPU time)\n", result.frames_per_second);
+    if (options.timing && result.analysis_frames_per_second > 0)
+      std::printf("speed: %.0f frames/s of the points loop (posing the points and the analysis's fit, one thread, CPU time)\n",
+                  result.analysis_frames_per_second);
   }
   if (!args.csv.empty()) Write(args.csv, result.csv, "CSV");
   if (!args.plot.empty()) Write(args.plot, result.svg, "plot");
@@ -138,6 +148,13 @@ void AddBenchCommand(CLI::App& app) {
   cmd->add_option("--lower-lip", args->lower_lip, "with --recognition: printed (default) or physical F5 reading")
       ->check(CLI::IsMember({"printed", "physical"}));
   cmd->add_flag("--no-wheel-blends", args->no_wheel_blends, "with --recognition: match the profiles only");
+  cmd->add_option("--loop", args->loop,
+                  "with --recognition: the closed loop's path: all (default), fap-units (noise in FAP units), points "
+                  "(through feature points and the analysis)")
+      ->check(CLI::IsMember({"all", "fap-units", "points"}));
+  cmd->add_flag("--check", args->check,
+                "with --recognition: only the check set (the points loop on a subset, seed 1, 0 and 1 px, the "
+                "default threshold) that tests recompute");
   cmd->callback([args] { RunBench(*args); });
 }
 

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "fba/analysis/analyze.h"
 #include "fba/fap_file.h"
 #include "fba/fap_table.h"
 #include "fba/render/face_model.h"
@@ -18,6 +20,7 @@
 #include "synthesis/prng.h"
 #include "synthesis/recognize.h"
 #include "synthesis/synthesize.h"
+#include "tools/analysis_bench/closed_loop.h"
 #include "tools/svg_plot.h"
 
 namespace fba::bench {
@@ -159,7 +162,25 @@ struct Tally {
   size_t neutral = 0, neutral_none = 0;
   // For the threshold table: (right top?, belief) of apex frames; beliefs of neutral frames.
   std::vector<std::pair<bool, double>> apex_outcomes;
+  std::map<std::string, std::vector<std::pair<bool, double>>> group_outcomes;  // the same, per group
   std::vector<double> neutral_beliefs;
+
+  // Rates at another threshold than the recognizer's: apex frames of the groups whose top
+  // archetype is right and passes t; neutral frames whose best belief is below t.
+  double RightAt(double t, std::initializer_list<const char*> groups) const {
+    size_t right = 0, all = 0;
+    for (const char* g : groups) {
+      const auto it = group_outcomes.find(g);
+      if (it == group_outcomes.end()) continue;
+      for (const auto& [ok, b] : it->second) right += ok && b >= t, ++all;
+    }
+    return all ? static_cast<double>(right) / static_cast<double>(all) : 0;
+  }
+  double NoneAt(double t) const {
+    size_t none = 0;
+    for (double b : neutral_beliefs) none += b < t;
+    return neutral_beliefs.empty() ? 0 : static_cast<double>(none) / static_cast<double>(neutral_beliefs.size());
+  }
 };
 
 double Median(std::vector<double> v) {
@@ -175,15 +196,58 @@ bool IsRight(const syn::WordCategories& truth, int label) {
   return label != syn::kNone && (label == truth.primary || label == truth.secondary);
 }
 
+// How a synthesised track reaches the recognizer (RecognitionBenchOptions::paths).
 struct ClosedLoop {
+  LoopPath path = LoopPath::kFapUnits;
+  const render::FaceModel* model = nullptr;  // kPoints: the face the points are posed on and fitted to
+  const render::Renderer* camera = nullptr;  // kPoints: its 512 x 512 framing camera
   std::vector<Item> items;
   FapMask measured;
   // FAP units of noise per pixel of landmark noise, by FAP, and the Table 2 feature it comes from.
   std::array<double, kNumFaps> sigma_per_px{};
   std::array<int, kNumFaps> feature{};
-  double recognise_seconds = 0;
-  size_t recognised_frames = 0;
+  double recognise_seconds = 0, analysis_seconds = 0;
+  size_t recognised_frames = 0, analysed_frames = 0;
 };
+
+// kFapUnits: the frames carry the FAPs Table 2 measures with the noise model of kTable2Noise.
+FapTrack WithFapUnitNoise(const ClosedLoop& loop, const FapTrack& truth, size_t index, uint64_t seed,
+                          double noise_px) {
+  FapTrack out = truth;
+  for (size_t i = 0; i < truth.frames.size(); ++i) {
+    FapFrame& frame = out.frames[i];
+    frame.mask = loop.measured;
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+      if (!frame.has(fap)) continue;
+      const double clean = truth.frames[i].has(fap) ? truth.frames[i].value(fap) : 0.0;
+      const auto feature = static_cast<uint64_t>(loop.feature[static_cast<size_t>(fap - 1)]);
+      const uint64_t stream = kNoiseStream ^ (static_cast<uint64_t>(index) << 8 | feature);
+      const double noise = noise_px * loop.sigma_per_px[static_cast<size_t>(fap - 1)] * Gaussian(seed, stream, i);
+      frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(std::floor(clean + noise + 0.5));
+    }
+  }
+  return out;
+}
+
+// kPoints: every feature point of the default face posed as the rasterizer poses it (`fba render
+// --points-out`), in model units with landmark noise of sigma pixels of a 512 x 512 render, then
+// the analysis (the model fit, neutral = the first frame, which is neutral).
+Result<FapTrack> ThroughFeaturePoints(const ClosedLoop& loop, const FapTrack& truth, size_t index, uint64_t seed,
+                                      double noise_px) {
+  LoopCondition condition;
+  condition.points = "model";
+  condition.dims = 3;
+  condition.noise_px = noise_px;
+  const uint64_t noise_seed = (seed * 0x9e3779b97f4a7c15ull) ^ (static_cast<uint64_t>(index) << 32) ^ kNoiseStream;
+  const analysis::PointTrack points = PointsOf(truth, *loop.model, *loop.camera, condition, noise_seed);
+  analysis::AnalysisOptions options;
+  options.method = analysis::Method::kFit;
+  options.neutral_frame = 0;
+  options.model = loop.model;
+  auto result = analysis::AnalyzeTrack(points, options);
+  if (!result.ok()) return Status(result.status().code(), truth.name + ": " + result.status().message());
+  return std::move(result->track);
+}
 
 Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::vector<uint64_t>& seeds,
                 double noise_px, Tally& tally) {
@@ -196,6 +260,7 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
     const Item& item = loop.items[index];
     syn::Timeline timeline;
     timeline.source_name = item.name;
+    synth.track_name = item.name;
     syn::Keyframe key;
     key.time = kKeyTime;
     key.emotion = item.request;
@@ -207,21 +272,20 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
     for (uint64_t seed : seeds) {
       synth.seed = seed;
       FBA_ASSIGN_OR_RETURN(const FapTrack track, syn::SynthesizeTimeline(timeline, synth));
+      FapTrack measured;
+      if (loop.path == LoopPath::kPoints) {
+        const double start = ThreadSeconds();
+        FBA_ASSIGN_OR_RETURN(measured, ThroughFeaturePoints(loop, track, index, seed, noise_px));
+        loop.analysis_seconds += ThreadSeconds() - start;
+        loop.analysed_frames += track.frames.size();
+      } else {
+        measured = WithFapUnitNoise(loop, track, index, seed, noise_px);
+      }
       for (size_t i = 0; i < track.frames.size(); ++i) {
         const double envelope = syn::KeyframeEnvelopes(timeline, track.time_of(i))[0];
         const Phase phase = envelope == 0 ? Phase::kNeutral : envelope == 1 ? Phase::kApex : Phase::kRamp;
         if (phase == Phase::kRamp) continue;
-        FapFrame frame;
-        frame.frame_number = static_cast<int64_t>(i);
-        frame.mask = loop.measured;
-        for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
-          if (!frame.has(fap)) continue;
-          const double clean = track.frames[i].has(fap) ? track.frames[i].value(fap) : 0.0;
-          const auto feature = static_cast<uint64_t>(loop.feature[static_cast<size_t>(fap - 1)]);
-          const uint64_t stream = kNoiseStream ^ (static_cast<uint64_t>(index) << 8 | feature);
-          const double noise = noise_px * loop.sigma_per_px[static_cast<size_t>(fap - 1)] * Gaussian(seed, stream, i);
-          frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(std::floor(clean + noise + 0.5));
-        }
+        const FapFrame& frame = measured.frames[i];
         const double start = ThreadSeconds();
         const syn::FrameRecognition r = recognizer.Recognize(frame);
         loop.recognise_seconds += ThreadSeconds() - start;
@@ -240,6 +304,7 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
         tally.top_right[item.group] += IsRight(item.truth, r.top);
         if (right) tally.errors[item.group].push_back(std::abs(r.activation - item.activation));
         tally.apex_outcomes.emplace_back(r.top && IsRight(item.truth, r.top), top_belief);
+        tally.group_outcomes[item.group].emplace_back(tally.apex_outcomes.back());
         if (item.group == "archetype" || item.group == "archetype-scaled")
           ++tally.confusion[static_cast<size_t>(item.truth.primary)][static_cast<size_t>(r.label)];
         if (item.group.starts_with("word")) {
@@ -336,6 +401,19 @@ Result<std::vector<CorpusFile>> RunCorpus(const std::string& dir, const syn::Rec
 
 }  // namespace
 
+RecognitionBenchOptions CheckOptions() {
+  RecognitionBenchOptions options;
+  options.paths = {LoopPath::kPoints};
+  options.seeds = {1};
+  options.calibration_seeds.clear();
+  options.noise_px = {0, 1};
+  options.timing = false;
+  options.item_subset = true;
+  return options;
+}
+
+std::string_view LoopPathName(LoopPath path) { return path == LoopPath::kPoints ? "points" : "fap-units"; }
+
 FapUnitPixels DefaultFacePixelsPerUnit(int size) {
   const render::FaceModel model = render::DefaultFace();
   const render::Camera camera = render::FramingCamera(model, 1.0);
@@ -374,6 +452,15 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
 
   ClosedLoop loop;
   loop.items = ClosedLoopItems(words, recognizer.options().angles);
+  if (options.item_subset) {
+    std::vector<Item> subset;
+    size_t word = 0;
+    for (const Item& item : loop.items)
+      if (item.group == "archetype" || (item.group == "archetype-scaled" && (item.activation == 2 || item.activation == 7)) ||
+          (item.group.starts_with("word") && word++ % 10 == 0))
+        subset.push_back(item);
+    loop.items = std::move(subset);
+  }
   loop.measured = MeasuredFaps();
   const FapUnitPixels px = DefaultFacePixelsPerUnit(512);
   // A feature measured as the distance between two landmarks, each with independent noise of
@@ -400,111 +487,151 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
   }
 
   std::string& report = result.report;
-  report += "Closed loop: " + std::to_string(loop.items.size()) + " emotions (6 archetypes, 36 scaled archetypes, " +
-            std::to_string(loop.items.size() - 42) + " words) x " + std::to_string(options.seeds.size()) +
+  std::map<std::string, size_t> per_group;
+  for (const Item& item : loop.items) ++per_group[item.group];
+  report += "Closed loop: " + std::to_string(loop.items.size()) + " emotions (" +
+            std::to_string(per_group["archetype"]) + " archetypes, " + std::to_string(per_group["archetype-scaled"]) +
+            " scaled archetypes, " + std::to_string(per_group["word-category"] + per_group["word-blend"]) +
+            " words) x " + std::to_string(options.seeds.size()) +
             " seeds, 3 s tracks at 25 fps; apex and neutral frames scored.\n";
   report += "Noise: sigma px of landmark noise at 512x512 = sqrt(2) sigma / (px per FAP unit) FAP units per FAP:";
   for (const auto& [unit, p] : unit_pixels) report += " " + std::string(unit) + " " + Num(std::sqrt(2.0) / p, 1);
   report += " (per px)\n\n";
 
-  // The calibration table first: it fixes the threshold the test numbers are then read at.
-  Tally calibration;
-  FBA_RETURN_IF_ERROR(RunItems(loop, recognizer, options.calibration_seeds, options.calibration_noise_px, calibration));
-  const std::vector<ThresholdRow> thresholds = ThresholdTable(calibration);
-  result.chosen_threshold = ChooseThreshold(thresholds);
+  const render::FaceModel face = render::DefaultFace();
+  render::RenderOptions camera_options;
+  camera_options.width = camera_options.height = kRenderSize;
+  FBA_ASSIGN_OR_RETURN(const render::Renderer camera, render::Renderer::Create(face, camera_options));
+  loop.model = &face;
+  loop.camera = &camera;
+  std::vector<cli::PlotSeries> accuracy_series;
+  std::vector<ThresholdRow> thresholds;  // of the first path, for the plot
   const std::string cal_noise = Num(options.calibration_noise_px, 1);
-  report += "Threshold (calibration seeds, sigma " + cal_noise + " px): neutral frames called none / apex frames right\n";
-  for (const ThresholdRow& r : thresholds) {
-    row("threshold", "calibration", cal_noise, Num(r.threshold, 3), "neutral_none", Num(r.neutral_none, 4));
-    row("threshold", "calibration", cal_noise, Num(r.threshold, 3), "apex_right", Num(r.apex_right, 4));
-    report += "  " + Num(r.threshold, 3) + "  " + Num(100 * r.neutral_none, 1) + " %  " + Num(100 * r.apex_right, 1) +
-              " %  J = " + Num(r.neutral_none + r.apex_right - 1, 4) + "\n";
-  }
-  row("threshold_choice", "calibration", cal_noise, "max J, middle of ties", "chosen", Num(result.chosen_threshold, 3));
-  row("threshold_choice", "calibration", cal_noise, "library default", "kDefaultRecognitionThreshold",
-      Num(syn::kDefaultRecognitionThreshold, 3));
-  report += "  rule: the largest neutral-none + apex-right, the middle of ties -> " + Num(result.chosen_threshold, 3) +
-            " (library default " + Num(syn::kDefaultRecognitionThreshold, 3) + ")\n\n";
-
-  std::vector<cli::PlotSeries> accuracy_series(4);
-  accuracy_series[0].label = "archetypes, apex, top-1 (argmax)";
-  accuracy_series[1].label = "archetypes at activation 2..7";
-  accuracy_series[2].label = "words: category or neighbour";
-  accuracy_series[3].label = "neutral frames: none";
-  for (double noise : options.noise_px) {
-    Tally tally;
-    FBA_RETURN_IF_ERROR(RunItems(loop, recognizer, options.seeds, noise, tally));
-    const std::string n = Num(noise, 1);
-    // Confusion: true archetype (apex frames of the archetype tracks) and neutral, against the label.
-    report += "sigma " + n + " px: frames at the apex (archetype tracks) and neutral frames (all tracks)\n";
-    report += "  true \\ recognised";
-    for (int c = 1; c <= syn::kNumArchetypes + 1; ++c) {
-      char cell[32];
-      std::snprintf(cell, sizeof cell, "%9s", std::string(syn::LabelName(c % 7)).c_str());
-      report += cell;
+  for (const LoopPath path : options.paths) {
+    loop.path = path;
+    const std::string test_set(LoopPathName(path)), calibration_set = test_set + "-calibration";
+    report += path == LoopPath::kPoints
+                  ? "=== Through feature points: every feature point of the default face (model units, 3-D), noise sigma px "
+                    "of a 512x512 render per coordinate, the analysis' model fit (neutral = frame 0), the recognizer\n\n"
+                  : "=== FAPs with the noise in FAP units: Table 2's FAPs, sigma px per landmark as above\n\n";
+    const double analysis_seconds_before = loop.analysis_seconds;
+    const size_t analysed_before = loop.analysed_frames;
+    // The calibration table first: it fixes the threshold the test numbers are then read at.
+    Tally calibration;
+    if (!options.calibration_seeds.empty())
+      FBA_RETURN_IF_ERROR(RunItems(loop, recognizer, options.calibration_seeds, options.calibration_noise_px, calibration));
+    const std::vector<ThresholdRow> path_thresholds = ThresholdTable(calibration);
+    const double chosen =
+        options.calibration_seeds.empty() ? syn::kDefaultRecognitionThreshold : ChooseThreshold(path_thresholds);
+    if (path == LoopPath::kPoints && !options.calibration_seeds.empty()) result.points_chosen_threshold = chosen;
+    else result.chosen_threshold = chosen;
+    if (thresholds.empty()) thresholds = path_thresholds;
+    if (!options.calibration_seeds.empty()) {
+      report += "Threshold (calibration seeds, sigma " + cal_noise + " px): neutral frames called none / apex frames right\n";
+      for (const ThresholdRow& r : path_thresholds) {
+        row("threshold", calibration_set, cal_noise, Num(r.threshold, 3), "neutral_none", Num(r.neutral_none, 4));
+        row("threshold", calibration_set, cal_noise, Num(r.threshold, 3), "apex_right", Num(r.apex_right, 4));
+        report += "  " + Num(r.threshold, 3) + "  " + Num(100 * r.neutral_none, 1) + " %  " + Num(100 * r.apex_right, 1) +
+                  " %  J = " + Num(r.neutral_none + r.apex_right - 1, 4) + "\n";
+      }
+      row("threshold_choice", calibration_set, cal_noise, "max J, middle of ties", "chosen", Num(chosen, 3));
+      row("threshold_choice", calibration_set, cal_noise, "library default", "kDefaultRecognitionThreshold",
+          Num(syn::kDefaultRecognitionThreshold, 3));
+      report += "  rule: the largest neutral-none + apex-right, the middle of ties -> " + Num(chosen, 3) +
+                " (library default " + Num(syn::kDefaultRecognitionThreshold, 3) + ")\n\n";
     }
-    report += "\n";
-    for (int t = 1; t <= syn::kNumArchetypes + 1; ++t) {
-      const int truth = t % 7;
-      char head[32];
-      std::snprintf(head, sizeof head, "  %-18s", truth ? std::string(ExpressionName(truth)).c_str() : "neutral");
-      report += head;
+
+    const size_t first_series = accuracy_series.size();
+    accuracy_series.resize(first_series + 4);
+    cli::PlotSeries* series = &accuracy_series[first_series];
+    series[0].label = test_set + ": archetypes, apex, top-1 (argmax)";
+    series[1].label = test_set + ": archetypes at activation 2..7";
+    series[2].label = test_set + ": words: category or neighbour";
+    series[3].label = test_set + ": neutral frames: none";
+    for (double noise : options.noise_px) {
+      Tally tally;
+      FBA_RETURN_IF_ERROR(RunItems(loop, recognizer, options.seeds, noise, tally));
+      const std::string n = Num(noise, 1);
+      // Confusion: true archetype (apex frames of the archetype tracks) and neutral, against the label.
+      report += test_set + ", sigma " + n + " px: frames at the apex (archetype tracks) and neutral frames (all tracks)\n";
+      report += "  true \\ recognised";
       for (int c = 1; c <= syn::kNumArchetypes + 1; ++c) {
-        const size_t count = tally.confusion[static_cast<size_t>(truth)][static_cast<size_t>(c % 7)];
-        row("confusion", "test", n, truth ? std::string(ExpressionName(truth)) : "neutral",
-            std::string(syn::LabelName(c % 7)), std::to_string(count));
         char cell[32];
-        std::snprintf(cell, sizeof cell, "%9zu", count);
+        std::snprintf(cell, sizeof cell, "%9s", std::string(syn::LabelName(c % 7)).c_str());
         report += cell;
       }
       report += "\n";
+      for (int t = 1; t <= syn::kNumArchetypes + 1; ++t) {
+        const int truth = t % 7;
+        char head[32];
+        std::snprintf(head, sizeof head, "  %-18s", truth ? std::string(ExpressionName(truth)).c_str() : "neutral");
+        report += head;
+        for (int c = 1; c <= syn::kNumArchetypes + 1; ++c) {
+          const size_t count = tally.confusion[static_cast<size_t>(truth)][static_cast<size_t>(c % 7)];
+          row("confusion", test_set, n, truth ? std::string(ExpressionName(truth)) : "neutral",
+              std::string(syn::LabelName(c % 7)), std::to_string(count));
+          char cell[32];
+          std::snprintf(cell, sizeof cell, "%9zu", count);
+          report += cell;
+        }
+        report += "\n";
+      }
+      auto group_rate = [&](const std::string& group) { return Rate(tally.right[group], tally.apex[group]); };
+      auto top_rate = [&](const std::string& group) { return Rate(tally.top_right[group], tally.apex[group]); };
+      const size_t word_apex = tally.apex["word-category"] + tally.apex["word-blend"];
+      const size_t word_right = tally.right["word-category"] + tally.right["word-blend"];
+      std::vector<double> word_errors = tally.errors["word-category"];
+      word_errors.insert(word_errors.end(), tally.errors["word-blend"].begin(), tally.errors["word-blend"].end());
+      struct Metric {
+        std::string name;
+        double value;
+        int decimals;
+      };
+      const std::vector<Metric> metrics = {
+          {"archetype_apex_top1", top_rate("archetype"), 4},
+          {"archetype_apex_labelled_right", group_rate("archetype"), 4},
+          {"archetype_scaled_apex_top1", top_rate("archetype-scaled"), 4},
+          {"archetype_scaled_apex_labelled_right", group_rate("archetype-scaled"), 4},
+          {"neutral_none", Rate(tally.neutral_none, tally.neutral), 4},
+          {"word_apex_right", Rate(word_right, word_apex), 4},
+          {"word_category_apex_right", group_rate("word-category"), 4},
+          {"word_blend_apex_right", group_rate("word-blend"), 4},
+          {"archetype_scaled_activation_error_median", Median(tally.errors["archetype-scaled"]), 3},
+          {"word_activation_error_median", Median(word_errors), 3},
+          {"word_category_activation_error_median", Median(tally.errors["word-category"]), 3},
+          {"word_blend_activation_error_median", Median(tally.errors["word-blend"]), 3},
+          {"apex_frames_archetype", static_cast<double>(tally.apex["archetype"]), 0},
+          {"apex_frames_words", static_cast<double>(word_apex), 0},
+          {"neutral_frames", static_cast<double>(tally.neutral), 0},
+          // At the threshold the rule picks on this path's own calibration seeds (for fap-units
+          // it is the library's default).
+          {"calibrated_threshold", chosen, 3},
+          {"archetype_apex_labelled_right_at_calibrated_threshold", tally.RightAt(chosen, {"archetype"}), 4},
+          {"neutral_none_at_calibrated_threshold", tally.NoneAt(chosen), 4},
+          {"word_apex_right_at_calibrated_threshold", tally.RightAt(chosen, {"word-category", "word-blend"}), 4},
+      };
+      for (const Metric& m : metrics) {
+        row("summary", test_set, n, m.name, "value", Num(m.value, m.decimals));
+        char line[160];
+        if (m.decimals == 4) std::snprintf(line, sizeof line, "  %-42s %6.1f %%\n", m.name.c_str(), 100 * m.value);
+        else if (m.decimals == 3) std::snprintf(line, sizeof line, "  %-42s %6.2f\n", m.name.c_str(), m.value);
+        else std::snprintf(line, sizeof line, "  %-42s %6.0f\n", m.name.c_str(), m.value);
+        report += line;
+      }
+      report += "\n";
+      for (const auto& [word, counts] : tally.word_counts) {
+        row("words", test_set, n, word, "apex_frames", std::to_string(counts[0]));
+        row("words", test_set, n, word, "right", Num(Rate(counts[1], counts[0]), 4));
+        row("words", test_set, n, word, "activation_error_median", Num(Median(tally.word_errors[word]), 3));
+      }
+      series[0].x.push_back(noise), series[0].y.push_back(100 * top_rate("archetype"));
+      series[1].x.push_back(noise), series[1].y.push_back(100 * group_rate("archetype-scaled"));
+      series[2].x.push_back(noise), series[2].y.push_back(100 * Rate(word_right, word_apex));
+      series[3].x.push_back(noise), series[3].y.push_back(100 * Rate(tally.neutral_none, tally.neutral));
     }
-    auto group_rate = [&](const std::string& group) { return Rate(tally.right[group], tally.apex[group]); };
-    auto top_rate = [&](const std::string& group) { return Rate(tally.top_right[group], tally.apex[group]); };
-    const size_t word_apex = tally.apex["word-category"] + tally.apex["word-blend"];
-    const size_t word_right = tally.right["word-category"] + tally.right["word-blend"];
-    std::vector<double> word_errors = tally.errors["word-category"];
-    word_errors.insert(word_errors.end(), tally.errors["word-blend"].begin(), tally.errors["word-blend"].end());
-    struct Metric {
-      std::string name;
-      double value;
-      int decimals;
-    };
-    const std::vector<Metric> metrics = {
-        {"archetype_apex_top1", top_rate("archetype"), 4},
-        {"archetype_apex_labelled_right", group_rate("archetype"), 4},
-        {"archetype_scaled_apex_top1", top_rate("archetype-scaled"), 4},
-        {"archetype_scaled_apex_labelled_right", group_rate("archetype-scaled"), 4},
-        {"neutral_none", Rate(tally.neutral_none, tally.neutral), 4},
-        {"word_apex_right", Rate(word_right, word_apex), 4},
-        {"word_category_apex_right", group_rate("word-category"), 4},
-        {"word_blend_apex_right", group_rate("word-blend"), 4},
-        {"archetype_scaled_activation_error_median", Median(tally.errors["archetype-scaled"]), 3},
-        {"word_activation_error_median", Median(word_errors), 3},
-        {"word_category_activation_error_median", Median(tally.errors["word-category"]), 3},
-        {"word_blend_activation_error_median", Median(tally.errors["word-blend"]), 3},
-        {"apex_frames_archetype", static_cast<double>(tally.apex["archetype"]), 0},
-        {"apex_frames_words", static_cast<double>(word_apex), 0},
-        {"neutral_frames", static_cast<double>(tally.neutral), 0},
-    };
-    for (const Metric& m : metrics) {
-      row("summary", "test", n, m.name, "value", Num(m.value, m.decimals));
-      char line[160];
-      if (m.decimals == 4) std::snprintf(line, sizeof line, "  %-42s %6.1f %%\n", m.name.c_str(), 100 * m.value);
-      else if (m.decimals == 3) std::snprintf(line, sizeof line, "  %-42s %6.2f\n", m.name.c_str(), m.value);
-      else std::snprintf(line, sizeof line, "  %-42s %6.0f\n", m.name.c_str(), m.value);
-      report += line;
-    }
-    report += "\n";
-    for (const auto& [word, counts] : tally.word_counts) {
-      row("words", "test", n, word, "apex_frames", std::to_string(counts[0]));
-      row("words", "test", n, word, "right", Num(Rate(counts[1], counts[0]), 4));
-      row("words", "test", n, word, "activation_error_median", Num(Median(tally.word_errors[word]), 3));
-    }
-    accuracy_series[0].x.push_back(noise), accuracy_series[0].y.push_back(100 * top_rate("archetype"));
-    accuracy_series[1].x.push_back(noise), accuracy_series[1].y.push_back(100 * group_rate("archetype-scaled"));
-    accuracy_series[2].x.push_back(noise), accuracy_series[2].y.push_back(100 * Rate(word_right, word_apex));
-    accuracy_series[3].x.push_back(noise), accuracy_series[3].y.push_back(100 * Rate(tally.neutral_none, tally.neutral));
+    if (options.timing && loop.analysed_frames > analysed_before && path == LoopPath::kPoints)
+      result.analysis_frames_per_second = static_cast<double>(loop.analysed_frames - analysed_before) /
+                                          (loop.analysis_seconds - analysis_seconds_before);
   }
   // Per-word detail at the first noise level of interest is in the CSV; the items' categories:
   for (const Item& item : loop.items)
@@ -552,10 +679,10 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
 
   std::vector<cli::PlotPanel> panels(2);
   panels[0].title = "Closed loop: right at the apex / neutral called none";
-  panels[0].x_label = "landmark noise sigma (px at 512x512, in FAP units)";
+  panels[0].x_label = "landmark noise sigma (px at 512x512; fap-units: as FAP units, points: on the points)";
   panels[0].y_label = "% of frames";
   panels[0].series = accuracy_series;
-  panels[1].title = "Threshold (calibration seeds, sigma " + cal_noise + " px)";
+  panels[1].title = "Threshold (" + std::string(LoopPathName(options.paths.empty() ? LoopPath::kFapUnits : options.paths[0])) + " calibration seeds, sigma " + cal_noise + " px)";
   panels[1].x_label = "threshold on the best belief";
   panels[1].y_label = "% of frames";
   panels[1].log_x = true;

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fba/status.h"
@@ -20,16 +21,35 @@
 
 namespace fba::bench {
 
+// How the closed loop's synthesised tracks reach the recognizer:
+//  * kFapUnits: the FAPs Table 2 measures, with the landmark noise expressed in FAP units (each
+//    Table 2 distance carries sqrt(2) sigma pixels; the model of synthesis/README.md §7.4);
+//  * kPoints: through feature points — every feature point of the default face posed as the
+//    rasterizer poses it (`fba render --points-out`), with Gaussian landmark noise of sigma
+//    pixels of a 512 x 512 render on each coordinate (3-D, model units), then the feature-point
+//    analysis (fba/analysis, the model fit) and the recognizer.
+enum class LoopPath { kFapUnits, kPoints };
+std::string_view LoopPathName(LoopPath path);  // "fap-units", "points"
+
 struct RecognitionBenchOptions {
+  std::vector<LoopPath> paths = {LoopPath::kFapUnits, LoopPath::kPoints};
   std::vector<uint64_t> seeds = {1, 2, 3};         // the measured (test) seeds
-  std::vector<uint64_t> calibration_seeds = {101};  // the seeds the threshold is chosen on
+  std::vector<uint64_t> calibration_seeds = {101};  // the seeds the threshold is chosen on (none: the default)
   std::vector<double> noise_px = {0, 1, 2};
   double calibration_noise_px = 1;  // the threshold rule is applied at this noise
   std::string corpus_dir;           // folder with xface/ and catalan/ .fap files; empty: none
   bool timing = true;
   synthesis::LowerLipReading lower_lip = synthesis::LowerLipReading::kAsPrinted;
   bool wheel_blends = true;
+  // Only the six archetypes, each at activations 2 and 7, and every tenth word: the check set that
+  // tests recompute quickly (CheckOptions()).
+  bool item_subset = false;
 };
+
+// The check set: the points loop on the item subset, seed 1, noise 0 and 1 px, no calibration
+// (the library's default threshold). Its CSV is committed beside the full run and recomputed by
+// tests/bench.
+RecognitionBenchOptions CheckOptions();
 
 // Pixels per FAP unit of each FAPU on the default face rendered at size x size with the framing
 // camera (fba/render): IRISD, ES, ENS, MNS, MW in that order.
@@ -39,12 +59,15 @@ struct FapUnitPixels {
 FapUnitPixels DefaultFacePixelsPerUnit(int size);
 
 struct RecognitionBenchResult {
-  // Long form: table,set,noise_px,row,column,value (set: "test" or "calibration").
+  // Long form: table,set,noise_px,row,column,value. set: the path and the seeds, "fap-units" or
+  // "points" (the test seeds) and "fap-units-calibration" or "points-calibration".
   std::string csv;
   std::string svg;
   std::string report;            // the readable tables for stdout
-  double chosen_threshold = 0;   // what the rule picks from the calibration table
+  double chosen_threshold = 0;   // what the rule picks from the fap-units calibration table
+  double points_chosen_threshold = -1;  // the same rule on the points loop's calibration (-1: not run)
   double frames_per_second = 0;  // Recognizer::Recognize, one thread (0 without timing)
+  double analysis_frames_per_second = 0;  // the points loop's analysis (fit), one thread
 };
 
 Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions& options);

@@ -1,7 +1,9 @@
-// The committed recognition benchmark (tools/data/recognition_bench.csv) against a fresh run of
-// `fba bench --recognition`: no accuracy may drop and no activation error grow, the library's
-// default threshold must be the one the documented rule picks from the calibration table, and the
-// closed-loop figures the issue asks for must hold.
+// The committed recognition benchmark (tools/data/recognition_bench.csv) against fresh runs of
+// `fba bench --recognition`: the closed loop with the noise in FAP units in full, and through
+// feature points on the check set (tools/data/recognition_bench_check.csv; the full points loop
+// takes about 20 s). No accuracy may drop and no activation error grow, the library's default
+// threshold must be the one the documented rule picks from the fap-units calibration table, and
+// the closed-loop figures the issue asks for must hold where the README says they do.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -21,7 +23,8 @@ namespace {
 
 constexpr const char* kRegenerate =
     "regenerate with: fba bench --recognition --no-timing --corpus ../shared/corpus/fap "
-    "--csv tools/data/recognition_bench.csv --plot tools/data/recognition_bench.svg";
+    "--csv tools/data/recognition_bench.csv --plot tools/data/recognition_bench.svg; "
+    "fba bench --recognition --check --csv tools/data/recognition_bench_check.csv";
 
 std::string Slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -38,49 +41,58 @@ Values ToValues(const testing::CsvTable& csv) {
   return values;
 }
 
+Values RunBench(const std::string& flags) {
+  testing::TempDir tmp;
+  const std::string path = tmp.file("recognition.csv");
+  const auto r = testing::RunCli("bench --recognition --no-timing " + flags + " --csv '" + path + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto parsed = testing::ParseCsv(Slurp(path));
+  EXPECT_TRUE(parsed.has_value()) << "unreadable recognition CSV";
+  return parsed ? ToValues(*parsed) : Values{};
+}
+
 const Values& Fresh() {
   static const Values values = [] {
-    testing::TempDir tmp;
-    const std::string path = tmp.file("recognition.csv");
-    std::string args = "bench --recognition --no-timing --csv '" + path + "'";
-    if (testing::HaveShared()) args += " --corpus '" + (testing::CorpusDir() / "fap").string() + "'";
-    const auto r = testing::RunCli(args);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    const auto parsed = testing::ParseCsv(Slurp(path));
-    EXPECT_TRUE(parsed.has_value()) << "unreadable recognition CSV";
-    return parsed ? ToValues(*parsed) : Values{};
+    std::string flags = "--loop fap-units";
+    if (testing::HaveShared()) flags += " --corpus '" + (testing::CorpusDir() / "fap").string() + "'";
+    return RunBench(flags);
   }();
   return values;
 }
 
-double Summary(const std::string& noise, const std::string& metric) {
-  const auto it = Fresh().find({"summary", "test", noise, metric, "value"});
-  EXPECT_NE(it, Fresh().end()) << metric << " at " << noise << " px";
-  return it == Fresh().end() ? -1 : std::stod(it->second);
+Values Committed(const char* name) {
+  const auto csv = testing::ParseCsv(Slurp((testing::SourceDir() / "tools/data" / name).string()));
+  EXPECT_TRUE(csv.has_value()) << "tools/data/" << name << " is missing or malformed; " << kRegenerate;
+  return csv ? ToValues(*csv) : Values{};
 }
 
-// One test, so the benchmark runs once per ctest run (each test is its own process).
-TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIssuesFigures) {
-  SCOPED_TRACE("the committed table");
-  const auto committed_csv = testing::ParseCsv(Slurp((testing::SourceDir() / "tools/data/recognition_bench.csv").string()));
-  ASSERT_TRUE(committed_csv.has_value()) << "tools/data/recognition_bench.csv is missing or malformed; " << kRegenerate;
-  const Values committed = ToValues(*committed_csv);
-  ASSERT_FALSE(Fresh().empty());
+double Summary(const Values& values, const std::string& set, const std::string& noise, const std::string& metric) {
+  const auto it = values.find({"summary", set, noise, metric, "value"});
+  EXPECT_NE(it, values.end()) << set << " " << metric << " at " << noise << " px";
+  return it == values.end() ? -1 : std::stod(it->second);
+}
+
+double Summary(const std::string& noise, const std::string& metric) { return Summary(Fresh(), "fap-units", noise, metric); }
+
+// Every committed row of the sets chosen is in the fresh run; summaries may only get better,
+// frame counts may not change, a corpus file right before stays right. Returns the rows compared.
+size_t CompareWithCommitted(const Values& committed, const Values& fresh, bool (*wanted)(const Key&)) {
   std::ostringstream worse, changed;
   size_t compared = 0;
   for (const auto& [key, old_value] : committed) {
     const auto& [table, set, noise, row, column] = key;
+    if (!wanted(key)) continue;
     if ((table == "corpus" || table == "corpus_frames") && !testing::HaveShared()) continue;
-    const auto it = Fresh().find(key);
+    const auto it = fresh.find(key);
     const std::string label = table + " " + set + " " + noise + " " + row + " " + column;
-    if (it == Fresh().end()) {
+    if (it == fresh.end()) {
       worse << "  " << label << ": missing from the fresh run\n";
       continue;
     }
     ++compared;
     if (it->second == old_value) continue;
     changed << "  " << label << ": " << old_value << " -> " << it->second << "\n";
-    if (table == "summary") {
+    if (table == "summary" && row.find("threshold") == std::string::npos) {
       const double before = std::stod(old_value), now = std::stod(it->second);
       const bool lower_is_better = row.find("error") != std::string::npos;
       const bool counts = row.find("frames") != std::string::npos;
@@ -90,12 +102,33 @@ TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIss
     if (table == "corpus" && column == "right" && it->second < old_value)
       worse << "  " << label << ": was right, is not any more\n";
   }
-  EXPECT_GT(compared, 100u);
   EXPECT_TRUE(worse.str().empty()) << "recognition got worse:\n" << worse.str() << kRegenerate;
   if (!changed.str().empty()) std::cout << "recognition figures changed (none worse):\n" << changed.str() << kRegenerate << "\n";
+  return compared;
+}
+
+// One test, so the benchmark runs once per ctest run (each test is its own process).
+TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIssuesFigures) {
+  SCOPED_TRACE("the committed table, fap-units loop and corpus");
+  const Values committed = Committed("recognition_bench.csv");
+  ASSERT_FALSE(committed.empty());
+  ASSERT_FALSE(Fresh().empty());
+  const size_t compared = CompareWithCommitted(committed, Fresh(), [](const Key& key) {
+    const std::string& set = std::get<1>(key);
+    return !set.starts_with("points");
+  });
+  EXPECT_GT(compared, 100u);
+
+  SCOPED_TRACE("the points loop's check set");
+  const Values committed_check = Committed("recognition_bench_check.csv");
+  const Values fresh_check = RunBench("--check");
+  EXPECT_GT(CompareWithCommitted(committed_check, fresh_check, [](const Key&) { return true; }), 50u);
+  // The check set's figures are drawn from the same run as the full table's points rows.
+  EXPECT_GE(Summary(fresh_check, "points", "0.0", "archetype_apex_top1"), 0.98);
+  EXPECT_GE(Summary(fresh_check, "points", "0.0", "neutral_none"), 0.95);
 
   SCOPED_TRACE("the threshold rule");
-  const auto chosen = Fresh().find({"threshold_choice", "calibration", "1.0", "max J, middle of ties", "chosen"});
+  const auto chosen = Fresh().find({"threshold_choice", "fap-units-calibration", "1.0", "max J, middle of ties", "chosen"});
   ASSERT_NE(chosen, Fresh().end());
   EXPECT_DOUBLE_EQ(std::stod(chosen->second), synthesis::kDefaultRecognitionThreshold)
       << "the calibration table now picks another threshold: set kDefaultRecognitionThreshold "
@@ -110,6 +143,19 @@ TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIss
   EXPECT_GE(Summary("0.0", "word_category_apex_right"), 0.85);
   EXPECT_LE(Summary("0.0", "word_activation_error_median"), 0.5);
   EXPECT_LE(Summary("0.0", "archetype_scaled_activation_error_median"), 0.5);
+
+  SCOPED_TRACE("the issue's figures through feature points, in the committed full run (README: what is met)");
+  auto points = [&](const std::string& noise, const std::string& metric) {
+    return Summary(committed, "points", noise, metric);
+  };
+  EXPECT_GE(points("0.0", "archetype_apex_top1"), 0.98);
+  EXPECT_GE(points("0.0", "archetype_apex_labelled_right"), 0.98);
+  EXPECT_GE(points("0.0", "neutral_none"), 0.95);
+  EXPECT_GE(points("0.0", "word_category_apex_right"), 0.85);
+  EXPECT_LE(points("0.0", "word_activation_error_median"), 0.5);
+  EXPECT_GE(points("1.0", "neutral_none"), 0.95);
+  // Archetypes at 1 px through feature points are short of the issue's 90 % (README
+  // "Recognition" says by how much and why); the comparison above keeps them from getting worse.
 }
 
 }  // namespace

@@ -206,8 +206,13 @@ analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& mo
   render::RenderOptions options;
   options.width = options.height = kRenderSize;
   const auto camera = render::Renderer::Create(model, options);
-  const PosedTrack posed = PoseTrack(truth, model, *camera);
-  return PointsOf(posed, condition, noise_seed, PixelsPerUnit(model, *camera));
+  return PointsOf(truth, model, *camera, condition, noise_seed);
+}
+
+analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const render::Renderer& camera,
+                              const LoopCondition& condition, uint64_t noise_seed) {
+  const PosedTrack posed = PoseTrack(truth, model, camera);
+  return PointsOf(posed, condition, noise_seed, PixelsPerUnit(model, camera));
 }
 
 std::optional<StdRange> Table3Stddev(int fap) {

@@ -16,6 +16,7 @@
 #include "fba/analysis/point_track.h"
 #include "fba/fap_track.h"
 #include "fba/render/face_model.h"
+#include "fba/render/renderer.h"
 #include "fba/status.h"
 
 namespace fba::bench {
@@ -57,6 +58,10 @@ Result<FapTrack> SynthesizeCase(const LoopCase& c, double rotation_deg);
 // 3-D in model units, or 2-D in pixels of a kRenderSize render, with the condition's noise.
 analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const LoopCondition& condition,
                               uint64_t noise_seed);
+// The same with the kRenderSize camera made once by the caller (render::Renderer::Create(model,
+// {kRenderSize x kRenderSize})), for loops over many tracks.
+analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const render::Renderer& camera,
+                              const LoopCondition& condition, uint64_t noise_seed);
 
 // The Table 3 standard deviations of a FAP in its own sign convention (synthesis profiles):
 // smallest and largest over the archetypes that have numbers; nullopt when Table 3 has none.
