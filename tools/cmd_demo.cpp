@@ -1,6 +1,7 @@
 // `fba demo`: the whole chain on built-in data, no flags needed. It synthesizes the mixed
 // timeline, encodes it, decodes it, renders original and decoded side by side (with their
 // difference) into an MP4, and prints what the stream costs and how close it comes.
+// `fba demo --analysis` runs the other direction (tools/cmd_demo_analysis.cpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,23 +24,20 @@
 #include "synthesis/timeline.h"
 #include "tools/bench_core.h"
 #include "tools/commands.h"
+#include "tools/demo.h"
 
 namespace fba::cli {
 namespace {
 
-constexpr int kDemoQuant = 4;  // visually lossless on the default face at 256x256 (see fba bench)
-constexpr int kDemoSide = 320;  // each of the three panels
 constexpr uint64_t kDemoSeed = 1;
 
 struct DemoArgs {
   std::string output = "fba-demo";
+  bool analysis = false;
+  std::string landmarks;
 };
 
-
-struct RenderQuality {
-  double mean_psnr = 0, min_psnr = INFINITY, mean_ssim = 0, min_ssim = 1;
-  std::string encoder;
-};
+}  // namespace
 
 RenderQuality RenderSideBySide(const FapTrack& original, const FapTrack& decoded, const std::string& path) {
   render::RenderOptions options;
@@ -70,6 +68,8 @@ RenderQuality RenderSideBySide(const FapTrack& original, const FapTrack& decoded
   return q;
 }
 
+namespace {
+
 std::string Emotions(const synthesis::Timeline& timeline) {
   std::string out;
   for (const synthesis::Keyframe& k : timeline.keys) {
@@ -81,6 +81,8 @@ std::string Emotions(const synthesis::Timeline& timeline) {
 
 void RunDemo(const DemoArgs& args) {
   namespace fs = std::filesystem;
+  if (!args.landmarks.empty() && !args.analysis) throw CliError("demo: --landmarks goes with --analysis");
+  if (args.analysis) return RunAnalysisDemo(args.output, args.landmarks);
   const auto start = std::chrono::steady_clock::now();
   const synthesis::Timeline timeline = synthesis::DefaultMixedTimeline();
   synthesis::SynthOptions synth;
@@ -151,6 +153,12 @@ void AddDemoCommand(CLI::App& app) {
   CLI::App* demo = app.add_subcommand(
       "demo", "Synthesize, encode, decode and render the built-in mixed timeline; print bitrate and quality");
   demo->add_option("-o,--output", args->output, "output folder (default fba-demo)");
+  demo->add_flag("--analysis", args->analysis,
+                 "the analysis side instead (Figure 1): landmarks -> analyse -> recognise -> send -> encode -> decode "
+                 "-> render estimate | sent | difference");
+  demo->add_option("--landmarks", args->landmarks,
+                   "with --analysis: a landmark CSV (e.g. ../shared/corpus/landmarks/openface/OpenFace_Test.csv); "
+                   "default, or when the file is absent: a track the demo synthesises and measures itself");
   demo->callback([args] { RunDemo(*args); });
 }
 

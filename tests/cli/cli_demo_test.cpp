@@ -97,5 +97,54 @@ TEST(CliDemo, UnwritableOutputIsAOneLineError) {
   EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
 }
 
+// `fba demo --analysis`: the analysis side end to end. With a landmark file that does not exist it
+// warns and measures a track it synthesises itself; its printed figures are those of its files.
+TEST(CliDemo, AnalysisSendsWhatItRecognisesAndPrintsTheFiguresOfItsFiles) {
+  testing::TempDir tmp;
+  const std::filesystem::path dir = tmp.path() / "analysis";
+  const auto r = RunCli("demo --analysis --landmarks " + Quoted((tmp.path() / "absent.csv").string()) + " -o " +
+                        Quoted(dir.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("absent.csv: no such file; the demo synthesises and measures its own track"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("the built-in mixed timeline"), std::string::npos) << r.out;
+  // The mixed timeline's emotions are recognised in it (joy, worry = fear, surprise, anger).
+  for (const char* label : {"joy (", "fear (", "surprise (", "anger ("})
+    EXPECT_NE(r.out.find(label), std::string::npos) << label << "\n" << r.out;
+  EXPECT_EQ(Slurp(dir / "side_by_side.mp4").substr(4, 4), "ftyp");
+  const std::string stream = Slurp(dir / "stream.fba");
+  auto estimate = ReadFapFile((dir / "estimate.fap").string());
+  auto sent = ReadFapFile((dir / "sent.fap").string());
+  auto decoded = ReadFapFile((dir / "decoded.fap").string());
+  ASSERT_TRUE(estimate.ok() && sent.ok() && decoded.ok());
+  const size_t frames = estimate->track.frames.size();
+  ASSERT_EQ(frames, 200u);
+  ASSERT_EQ(sent->track.frames.size(), frames);
+  ASSERT_EQ(decoded->track.frames.size(), frames);
+  EXPECT_NE(Slurp(dir / "sent.fap"), Slurp(dir / "estimate.fap")) << "the recognised profiles are sent";
+  const double bits_per_frame = 8.0 * static_cast<double>(stream.size()) / static_cast<double>(frames);
+  EXPECT_NE(r.out.find(Format("%.1f bits/frame", bits_per_frame)), std::string::npos) << r.out;
+  const TrackError e = CompareTracks(estimate->track, sent->track);
+  EXPECT_GT(e.max_abs, 0);
+  EXPECT_NE(r.out.find("sent vs estimate: max " + Format("%g", e.max_abs) + ", rms " + Format("%.2f", e.rms)),
+            std::string::npos)
+      << r.out;
+  std::ifstream report(dir / "recognition.csv");
+  std::string header;
+  std::getline(report, header);
+  EXPECT_EQ(header.rfind("frame,time,label,", 0), 0u) << header;
+}
+
+TEST(CliDemo, AnalysisOnTheOpenFaceCorpusFile) {
+  if (!testing::HaveShared()) GTEST_SKIP() << "no ../shared corpus";
+  testing::TempDir tmp;
+  const std::string csv = (testing::CorpusDir() / "landmarks/openface/OpenFace_Test.csv").string();
+  const auto r = RunCli("demo --analysis --landmarks " + Quoted(csv) + " -o " + Quoted((tmp.path() / "o").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("OpenFace_Test.csv (OpenFace 2.x CSV"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("estimate    100 frames at 25 fps"), std::string::npos) << r.out;
+  EXPECT_EQ(RunCli("demo --landmarks " + Quoted(csv)).exit_code, 1) << "--landmarks goes with --analysis";
+}
+
 }  // namespace
 }  // namespace fba
