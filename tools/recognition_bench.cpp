@@ -21,6 +21,7 @@
 #include "synthesis/recognize.h"
 #include "synthesis/synthesize.h"
 #include "tools/analysis_bench/closed_loop.h"
+#include "tools/recognition_corpus.h"
 #include "tools/svg_plot.h"
 
 namespace fba::bench {
@@ -345,60 +346,6 @@ double ChooseThreshold(const std::vector<ThresholdRow>& rows) {
   return tied[(tied.size() - 1) / 2];
 }
 
-struct CorpusFile {
-  std::string name;      // relative path
-  int expected = -1;     // -1: the name gives no archetype
-  syn::LabelCounts counts;
-  int recognised_majority = syn::kNone;  // among frames with a label
-  size_t recognised_frames = 0;
-};
-
-// An archetype named by the file: a token of its stem equal to an archetype's name, or its first
-// three letters or more ("dis", "surp" in the catalan files).
-int ExpectedFromName(const std::filesystem::path& path) {
-  std::string stem = path.stem().string();
-  for (char& c : stem) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  size_t start = 0;
-  while (start <= stem.size()) {
-    size_t end = stem.find_first_of("_-. ", start);
-    if (end == std::string::npos) end = stem.size();
-    const std::string token = stem.substr(start, end - start);
-    for (int a = 1; a <= syn::kNumArchetypes && token.size() >= 3; ++a)
-      if (std::string(ExpressionName(a)).starts_with(token)) return a;
-    start = end + 1;
-  }
-  return -1;
-}
-
-Result<std::vector<CorpusFile>> RunCorpus(const std::string& dir, const syn::Recognizer& recognizer) {
-  std::vector<std::filesystem::path> paths;
-  std::error_code ec;
-  for (const char* sub : {"catalan", "xface"}) {
-    const std::filesystem::path folder = std::filesystem::path(dir) / sub;
-    if (!std::filesystem::is_directory(folder, ec)) continue;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
-      if (entry.path().extension() == ".fap") paths.push_back(entry.path());
-  }
-  std::sort(paths.begin(), paths.end());
-  std::vector<CorpusFile> files;
-  for (const auto& path : paths) {
-    FBA_ASSIGN_OR_RETURN(const FapReadResult read, ReadFapFile(path.string()));
-    const syn::TrackRecognition recognition = syn::RecognizeTrack(read.track, recognizer);
-    CorpusFile file;
-    file.name = path.parent_path().filename().string() + "/" + path.filename().string();
-    file.expected = ExpectedFromName(path);
-    file.counts = syn::CountLabels(read.track, recognition, recognizer);
-    for (int label = 1; label <= syn::kNumArchetypes; ++label) {
-      const size_t n = file.counts.frames[static_cast<size_t>(label)];
-      file.recognised_frames += n;
-      if (n > (file.recognised_majority ? file.counts.frames[static_cast<size_t>(file.recognised_majority)] : 0))
-        file.recognised_majority = label;
-    }
-    files.push_back(file);
-  }
-  return files;
-}
-
 }  // namespace
 
 RecognitionBenchOptions CheckOptions() {
@@ -641,38 +588,8 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
               (item.truth.secondary ? "/" + std::string(ExpressionName(item.truth.secondary)) : ""),
           Num(item.activation, 1));
 
-  if (!options.corpus_dir.empty()) {
-    // The real tracks under both readings of Table 3's F5 column (profile.h, LowerLipReading).
-    for (const syn::LowerLipReading reading : {syn::LowerLipReading::kAsPrinted, syn::LowerLipReading::kPhysical}) {
-      const std::string set = reading == syn::LowerLipReading::kPhysical ? "lower-lip-physical" : "lower-lip-printed";
-      FBA_ASSIGN_OR_RETURN(const syn::Recognizer corpus_recognizer,
-                           syn::Recognizer::Create(syn::ProfileSet(reading), words, recognizer_options));
-      FBA_ASSIGN_OR_RETURN(const std::vector<CorpusFile> files, RunCorpus(options.corpus_dir, corpus_recognizer));
-      report += "Real tracks (" + options.corpus_dir + ", " + set +
-                "): the majority among the recognised frames of those showing an expression\n";
-      for (const CorpusFile& f : files) {
-        const std::string expected = f.expected > 0 ? std::string(ExpressionName(f.expected)) : "-";
-        const std::string majority(syn::LabelName(f.recognised_majority));
-        row("corpus", set, "", f.name, "expected", expected);
-        row("corpus", set, "", f.name, "majority_recognised", majority);
-        row("corpus", set, "", f.name, "majority_with_none", std::string(syn::LabelName(f.counts.majority)));
-        row("corpus", set, "", f.name, "expressive_frames", std::to_string(f.counts.expressive_frames));
-        if (f.expected > 0) row("corpus", set, "", f.name, "right", f.recognised_majority == f.expected ? "1" : "0");
-        char line[200];
-        std::snprintf(line, sizeof line, "  %-24s expected %-9s majority %-9s (%zu of %zu frames recognised)  ",
-                      f.name.c_str(), expected.c_str(), majority.c_str(), f.recognised_frames,
-                      f.counts.expressive_frames);
-        report += line;
-        for (int label = 0; label <= syn::kNumArchetypes; ++label) {
-          const size_t count = f.counts.frames[static_cast<size_t>(label)];
-          row("corpus_frames", set, "", f.name, std::string(syn::LabelName(label)), std::to_string(count));
-          if (count) report += std::string(syn::LabelName(label)) + " " + std::to_string(count) + " ";
-        }
-        report += "\n";
-      }
-      report += "\n";
-    }
-  }
+  if (!options.corpus_dir.empty())
+    FBA_RETURN_IF_ERROR(AppendCorpusTables(options.corpus_dir, words, recognizer_options, row, report));
 
   if (options.timing && loop.recognised_frames && loop.recognise_seconds > 0)
     result.frames_per_second = static_cast<double>(loop.recognised_frames) / loop.recognise_seconds;
