@@ -51,6 +51,9 @@ class OutputFile {
   Status Write(std::string_view bytes);
   Status Commit();  // close (and rename into place)
   bool in_place() const { return !target_.replace; }
+  // The last Write failed because the reader closed the pipe (EPIPE, with SIGPIPE ignored): a
+  // player that quit, which a streaming writer treats as the end rather than as an error.
+  bool broken_pipe() const { return broken_pipe_; }
 
  private:
   OutputFile() = default;
@@ -58,6 +61,7 @@ class OutputFile {
   OutputTarget target_;
   int fd_ = -1;
   bool owns_fd_ = false;  // false for standard output
+  bool broken_pipe_ = false;
 };
 
 // Writes a whole file under the same rule (the name is historical: only regular files are

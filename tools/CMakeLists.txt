@@ -10,6 +10,7 @@ target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fb
 # fba bench --recognition poses feature points as the analysis benchmark does (tools/analysis_bench).
 target_link_libraries(fba PRIVATE fba_analysis_harness)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
+install(TARGETS fba RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # tools/data/demo.fap is compiled into the binary (`fba demo` must run from any folder);
 # the .cpp is regenerated whenever the data file changes.

@@ -13,3 +13,4 @@ add_library(fba_analysis STATIC
   table2.cpp
 )
 target_link_libraries(fba_analysis PUBLIC fba_core fba_render PRIVATE Eigen3::Eigen)
+fba_install_library(fba_analysis analysis DEPENDS Eigen3)

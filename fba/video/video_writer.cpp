@@ -11,8 +11,10 @@ extern "C" {
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -169,7 +171,8 @@ class Mp4Writer final : public VideoWriter {
   bool closed_ = false;
 };
 
-// YUV4MPEG2: a text header, then "FRAME\n" and the three planes per frame.
+// YUV4MPEG2: a text header, then "FRAME\n" and the three planes per frame. On standard
+// output ("-") each frame is flushed as soon as it is written.
 class Y4mWriter final : public VideoWriter {
  public:
   Status Init(const std::string& path, int w, int h, Rational rate) {
@@ -196,7 +199,10 @@ class Y4mWriter final : public VideoWriter {
         out.append(reinterpret_cast<const char*>(yuv->data[plane] + static_cast<ptrdiff_t>(y) * yuv->linesize[plane]),
                    static_cast<size_t>(pw));
     }
-    FBA_RETURN_IF_ERROR(file_->Write(out));
+    if (Status st = file_->Write(out); !st.ok()) {
+      broken_pipe_ = file_->broken_pipe();
+      return st;
+    }
     ++frames_;
     return Status::Ok();
   }
@@ -247,6 +253,7 @@ Status VideoWriter::CheckFrame(const render::Image& frame) const {
 
 Result<OutputKind> OutputKindForPath(const std::string& path) {
   if (path.empty()) return InvalidArgument("output path is empty");
+  if (path == "-") return OutputKind::kY4m;
   if (path.back() == '/' || fs::is_directory(path)) return OutputKind::kPngFolder;
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
