@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -107,6 +108,17 @@ size_t CompareWithCommitted(const Values& committed, const Values& fresh, bool (
   return compared;
 }
 
+// The issue's targets without noise, on one path's figures (metric -> value at sigma 0).
+void ExpectNoiseFreeTargets(const std::function<double(const std::string&)>& at_zero) {
+  EXPECT_GE(at_zero("archetype_apex_top1"), 0.98);
+  EXPECT_GE(at_zero("archetype_apex_labelled_right"), 0.98);
+  EXPECT_GE(at_zero("archetype_scaled_apex_top1"), 0.98);
+  EXPECT_GE(at_zero("neutral_none"), 0.95);
+  EXPECT_GE(at_zero("word_category_apex_right"), 0.85);
+  EXPECT_LE(at_zero("word_activation_error_median"), 0.5);
+  EXPECT_LE(at_zero("archetype_scaled_activation_error_median"), 0.5);
+}
+
 // One test, so the benchmark runs once per ctest run (each test is its own process).
 TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIssuesFigures) {
   SCOPED_TRACE("the committed table, fap-units loop and corpus");
@@ -134,26 +146,13 @@ TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIss
       << "the calibration table now picks another threshold: set kDefaultRecognitionThreshold "
          "(synthesis/recognize.h) and the README's table to it";
 
-  SCOPED_TRACE("the issue's closed-loop figures");
-  EXPECT_GE(Summary("0.0", "archetype_apex_top1"), 0.98);
-  EXPECT_GE(Summary("0.0", "archetype_apex_labelled_right"), 0.98);
-  EXPECT_GE(Summary("0.0", "archetype_scaled_apex_top1"), 0.98);
+  SCOPED_TRACE("the issue's closed-loop figures, noise in FAP units (fresh run)");
+  ExpectNoiseFreeTargets([](const std::string& metric) { return Summary("0.0", metric); });
   EXPECT_GE(Summary("1.0", "archetype_apex_top1"), 0.90);
-  EXPECT_GE(Summary("0.0", "neutral_none"), 0.95);
-  EXPECT_GE(Summary("0.0", "word_category_apex_right"), 0.85);
-  EXPECT_LE(Summary("0.0", "word_activation_error_median"), 0.5);
-  EXPECT_LE(Summary("0.0", "archetype_scaled_activation_error_median"), 0.5);
 
   SCOPED_TRACE("the issue's figures through feature points, in the committed full run (README: what is met)");
-  auto points = [&](const std::string& noise, const std::string& metric) {
-    return Summary(committed, "points", noise, metric);
-  };
-  EXPECT_GE(points("0.0", "archetype_apex_top1"), 0.98);
-  EXPECT_GE(points("0.0", "archetype_apex_labelled_right"), 0.98);
-  EXPECT_GE(points("0.0", "neutral_none"), 0.95);
-  EXPECT_GE(points("0.0", "word_category_apex_right"), 0.85);
-  EXPECT_LE(points("0.0", "word_activation_error_median"), 0.5);
-  EXPECT_GE(points("1.0", "neutral_none"), 0.95);
+  ExpectNoiseFreeTargets([&](const std::string& metric) { return Summary(committed, "points", "0.0", metric); });
+  EXPECT_GE(Summary(committed, "points", "1.0", "neutral_none"), 0.95);
   // Archetypes at 1 px through feature points are short of the issue's 90 % (README
   // "Recognition" says by how much and why); the comparison above keeps them from getting worse.
 }
