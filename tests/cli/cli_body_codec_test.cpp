@@ -223,11 +223,13 @@ TEST(CliBodyCodec, XfaceFapWithVrengBapDecodesToBothTracks) {
   EXPECT_EQ(body_out.angle_unit, BapAngleUnit::kHalfTurn1e5);  // unconverted: the values as VREng wrote them
   // Frame 25 (1 s) is body frame 15 of 15 fps.
   EXPECT_EQ(body_out.frames[25].mask, body_in->track.frames[15].mask);
-  for (int bap = 1; bap <= kNumBaps; ++bap)
-    if (body_out.frames[25].has(bap))
+  for (int bap = 1; bap <= kNumBaps; ++bap) {
+    if (body_out.frames[25].has(bap)) {
       EXPECT_LE(std::llabs(int64_t{body_out.frames[25].value(bap)} - body_in->track.frames[15].value(bap)),
                 BapStep(bap, 1, BqpTable::kReference) / 2)
           << bap;
+    }
+  }
 }
 
 }  // namespace

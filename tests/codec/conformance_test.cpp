@@ -129,8 +129,12 @@ TEST(Conformance, StreamingByteByByteMatchesWholeBuffer) {
         ASSERT_TRUE(body_builder.Finish(dec.frame_slots(), body, row.file).ok());
         break;
       }
-      if (*ev == DecodeEvent::kFrame && f.has_face) ASSERT_TRUE(builder.Add(f, frames, row.file).ok());
-      if (*ev == DecodeEvent::kFrame && f.has_body) ASSERT_TRUE(body_builder.Add(f, body, row.file).ok());
+      if (*ev == DecodeEvent::kFrame && f.has_face) {
+        ASSERT_TRUE(builder.Add(f, frames, row.file).ok());
+      }
+      if (*ev == DecodeEvent::kFrame && f.has_body) {
+        ASSERT_TRUE(body_builder.Add(f, body, row.file).ok());
+      }
       if (*ev == DecodeEvent::kNeedMoreData) {
         if (fed < stream.size()) dec.Push(std::string_view(stream).substr(fed++, 1));
         else dec.PushEnd();
