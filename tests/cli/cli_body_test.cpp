@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "codec/body_test_util.h"
 #include "fba/bap_file.h"
 #include "test_support.h"
 
@@ -202,6 +203,26 @@ TEST(CliBody, TheCorpusWalkConvertsAndComesBack) {
   r = RunCli("convert '" + walk + "' -o '" + tmp.file("walk30.bap") + "' --fps 30");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("249 frames at 30 fps"), std::string::npos) << r.out;
+}
+
+// Issue 21: the walk through a stream at bap_quant 1 keeps every BAP within its quantiser's bound.
+TEST(CliBody, TheCorpusWalkThroughAStreamAtBapQuant1StaysWithinTheBound) {
+  FBA_REQUIRE_SHARED();
+  TempDir tmp;
+  const std::string walk = (CorpusDir() / "bvh" / "131_01.bvh").string();
+  const std::string bap = tmp.file("walk.bap"), stream = tmp.file("walk.fba"), decoded = tmp.file("decoded.bap");
+  auto r = RunCli("convert '" + walk + "' -o '" + bap + "' --fps 30");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli("encode '" + bap + "' -o '" + stream + "' --bap-quant 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli("decode '" + stream + "' -o '" + decoded + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = ReadBapFile(bap);
+  auto out = ReadBapFile(decoded);
+  ASSERT_TRUE(in.ok()) << in.status().message();
+  ASSERT_TRUE(out.ok()) << out.status().message();
+  ASSERT_EQ(in->track.frames.size(), 249u);
+  codec::ExpectWithinStep(in->track, out->track, 1, BqpTable::kReference);
 }
 
 }  // namespace
