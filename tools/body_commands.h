@@ -26,6 +26,9 @@ struct BodyRenderRequest {
   bool realtime = false;
 };
 void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& options);
+// An .fba stream with body data (TrackSource::IsFigureStream): its body, and its face on the neck.
+class TrackSource;
+void RunFigureStreamRender(const BodyRenderRequest& request, const BodyCliOptions& options, TrackSource& source);
 
 struct BodyCompareRequest {
   std::string a, b, output, size;

@@ -148,22 +148,19 @@ void AddBodyOptions(CLI::App* command, BodyCliOptions& options, bool render) {
     command->add_option("--face", options.face, "body tracks: a face track (.fap or .fba) played on the body's neck");
 }
 
-void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& options) {
+namespace {
+
+// Plays `track` on the default humanoid, with `face` on its neck from body frame `face_offset`
+// on (frame for frame; before it the face rests, past its end it holds).
+void RenderFigure(const BodyRenderRequest& request, const BodyCliOptions& options, BapTrack& track,
+                  const FapTrack& face, size_t face_offset) {
   const Size size = ParseSize(request.size);
-  if (request.frames == 0) throw CliError("--frames 0: nothing to render");
-  if (request.input == "-") throw CliError("-: standard input carries face tracks only; give the body track's file");
   const bool to_stdout = request.output == "-";
-  if (to_stdout) PrepareVideoOnStdout();
   const body::AxisSigns signs = ParseAxes(options.bap_axes);
-  BapTrack track = LoadBodyTrack(request.input, options, true);
   Truncate(track, request.frames);
   if (track.frames.empty()) throw CliError(request.input + ": the track has no frames");
   std::optional<render::FaceModel> face_model;
-  FapTrack face;
-  if (!options.face.empty()) {
-    face = ReadTrack(options.face);
-    face_model = ValueOrThrow(render::LoadModel(request.model));
-  }
+  if (!face.frames.empty()) face_model = ValueOrThrow(render::LoadModel(request.model));
   const Humanoid& h = Humanoid::Default();
   // The camera frames the whole motion, so the body never leaves the picture.
   const render::Box3 bounds = render::MotionBounds(h, track, signs);
@@ -176,8 +173,8 @@ void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& optio
   Pacer pacer;
   Progress progress("rendering", track.frames.size());
   for (size_t i = 0; i < track.frames.size(); ++i) {
-    // The face plays frame for frame beside the body (the same index); past its end it holds.
-    player.Render(i < face.frames.size() ? &face.frames[i] : nullptr, &track.frames[i], image);
+    const bool has_face = i >= face_offset && i - face_offset < face.frames.size();
+    player.Render(has_face ? &face.frames[i - face_offset] : nullptr, &track.frames[i], image);
     if (request.realtime) pacer.Wait(static_cast<int64_t>(i), track.fps);
     if (Status written = writer->Write(image); !written.ok()) {
       if (writer->broken_pipe()) return;  // the player closed the pipe: done, exit 0
@@ -192,6 +189,37 @@ void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& optio
   std::fprintf(to_stdout ? stderr : stdout, "%s: %zu frames, %dx%d, %g fps, %s (body, %zu triangles%s)\n",
                to_stdout ? "<stdout>" : request.output.c_str(), track.frames.size(), size.width, size.height, track.fps,
                writer->encoder_name().c_str(), renderer.triangle_count(), renderer.has_face() ? ", with the face" : "");
+}
+
+}  // namespace
+
+void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& options) {
+  ParseSize(request.size);
+  if (request.frames == 0) throw CliError("--frames 0: nothing to render");
+  if (request.input == "-") throw CliError("-: standard input carries face tracks only; give the body track's file");
+  if (request.output == "-") PrepareVideoOnStdout();
+  ParseAxes(options.bap_axes);
+  BapTrack track = LoadBodyTrack(request.input, options, true);
+  FapTrack face;
+  if (!options.face.empty()) face = ReadTrack(options.face);
+  RenderFigure(request, options, track, face, 0);
+}
+
+void RunFigureStreamRender(const BodyRenderRequest& request, const BodyCliOptions& options, TrackSource& source) {
+  if (!options.joint_map.empty()) throw CliError("--joint-map applies to .bvh inputs; " + source.name() + " is a stream");
+  ParseAxes(options.bap_axes);
+  const std::optional<BapAngleUnit> unit = ParseAngleUnit(options.bap_angle_unit);
+  // The whole stream is decoded first: the camera frames the whole motion (face streams play
+  // frame by frame).
+  TrackSource::Figure figure = source.ReadFigure();
+  if (unit) figure.body.angle_unit = *unit;
+  if (!options.face.empty()) {
+    if (!figure.face.frames.empty())
+      throw CliError("--face: " + source.name() + " carries its own face; --face applies to body-only inputs");
+    figure.face = ReadTrack(options.face);
+    figure.face_offset = 0;
+  }
+  RenderFigure(request, options, figure.body, figure.face, figure.face_offset);
 }
 
 void RunBodyCompare(const BodyCompareRequest& request, const BodyCliOptions& options) {

@@ -62,6 +62,13 @@ void RunRender(const RenderArgs& args) {
   const bool to_stdout = args.output == "-";
   if (to_stdout) PrepareVideoOnStdout();
   TrackSource source(args.input);
+  // A stream with body data plays on the figure (the face, if any, on its neck).
+  if (source.IsFigureStream()) {
+    if (!args.points_out.empty()) throw CliError("--points-out: feature points are a face's; " + source.name() + " carries a body");
+    return RunFigureStreamRender({source.name(), args.output, args.model, args.size, args.frames, args.supersample, args.realtime},
+                                 args.body, source);
+  }
+  if (!args.body.face.empty()) throw CliError("--face applies to body tracks; " + source.name() + " is a face track");
   render::Renderer renderer = MakeRenderer(args.model, size, args.supersample);
   const size_t limit = args.frames > 0 ? static_cast<size_t>(args.frames) : std::numeric_limits<size_t>::max();
   const auto announced = static_cast<size_t>(source.announced_frames());

@@ -35,6 +35,12 @@ struct TrackSource::Reader {
   virtual Event Next(FapFrame& frame) = 0;  // throws CliError on bad input
   virtual double fps() const = 0;
   virtual int64_t announced_frames() const { return 0; }
+  // Figure streams (.fba only): kFrame once the first plane with data is decoded and kept for
+  // Next or NextFigure; is_figure() says whether it carries body data.
+  virtual Event Probe() { return Event::kFrame; }
+  virtual bool is_figure() const { return false; }
+  // Adds the next plane's frames to `figure`; kEnd after the stream's end.
+  virtual Event NextFigure(TrackSource::Figure& /*figure*/) { return Event::kEnd; }
 };
 
 namespace {
@@ -74,28 +80,78 @@ class BitstreamReader final : public TrackSource::Reader {
   explicit BitstreamReader(const std::string& name) : name_(name), decoder_(Options(name)) {}
   void Push(std::string_view bytes) override { decoder_.Push(bytes); }
   void PushEnd() override { decoder_.PushEnd(); }
+
+  Event Probe() override {
+    while (!probed_) {
+      const Event event = NextPlane();
+      if (event == Event::kNeedMoreData) return event;
+      if (event == Event::kEnd) {
+        probed_ = true;
+        break;
+      }
+      if (decoded_.has_face || decoded_.has_body) {
+        probed_ = pending_ = true;
+        figure_ = decoded_.has_body;
+      }
+    }
+    return Event::kFrame;
+  }
+  bool is_figure() const override { return figure_; }
+
   Event Next(FapFrame& frame) override {
     while (next_ == ready_.size()) {
       ready_.clear();
       next_ = 0;
       if (ended_) return Event::kEnd;
-      auto event = decoder_.Next(decoded_);
-      PrintNewWarnings(decoder_.warnings(), printed_);
-      switch (ValueOrThrow(std::move(event))) {
-        case codec::DecodeEvent::kFrame:
-          if (!decoded_.has_face) break;  // body planes before any face data: no face to show yet
-          if (!have_fps_) fps_ = decoded_.plane.frame_rate;
-          have_fps_ = true;
-          ThrowIfError(builder_.Add(decoded_, ready_, name_));
-          break;
-        case codec::DecodeEvent::kNeedMoreData: return Event::kNeedMoreData;
-        case codec::DecodeEvent::kEndOfStream:
-          ThrowIfError(builder_.Finish(decoder_.frame_slots(), ready_, name_));
-          ended_ = true;
-          break;
+      const Event event = pending_ ? Event::kFrame : NextPlane();
+      pending_ = false;
+      if (event == Event::kNeedMoreData) return event;
+      if (event == Event::kEnd) {
+        ThrowIfError(builder_.Finish(decoder_.frame_slots(), ready_, name_));
+        ended_ = true;
+        continue;
       }
+      if (decoded_.has_body && !warned_body_) {
+        std::fprintf(stderr, "fba: warning: %s: the body part that starts at frame %lld is not shown (its stream "
+                     "starts with face planes); fba decode --bap-out BODY.bap writes it\n", name_.c_str(),
+                     static_cast<long long>(decoded_.plane.frame_index));
+        warned_body_ = true;
+      }
+      if (!decoded_.has_face) continue;  // planes before any face data: no face to show yet
+      if (!have_fps_) fps_ = decoded_.plane.frame_rate;
+      have_fps_ = true;
+      ThrowIfError(builder_.Add(decoded_, ready_, name_));
     }
     frame = ready_[next_++];
+    return Event::kFrame;
+  }
+
+  Event NextFigure(TrackSource::Figure& figure) override {
+    if (ended_) return Event::kEnd;
+    const Event event = pending_ ? Event::kFrame : NextPlane();
+    pending_ = false;
+    if (event == Event::kNeedMoreData) return event;
+    if (event == Event::kEnd) {
+      ThrowIfError(body_builder_.Finish(decoder_.frame_slots(), figure.body.frames, name_));
+      ThrowIfError(builder_.Finish(decoder_.frame_slots(), figure.face.frames, name_));
+      ended_ = true;
+      return Event::kEnd;
+    }
+    // The first plane has body data (Probe), so the body's frames start at the first slot.
+    if (decoded_.has_body) {
+      if (figure.body.frames.empty()) {
+        figure.body.fps = decoded_.plane.frame_rate;
+        body_first_slot_ = decoded_.plane.frame_index;
+      }
+      ThrowIfError(body_builder_.Add(decoded_, figure.body.frames, name_));
+    }
+    if (decoded_.has_face) {
+      if (figure.face.frames.empty()) {
+        figure.face.fps = decoded_.plane.frame_rate;
+        figure.face_offset = static_cast<size_t>(decoded_.plane.frame_index - body_first_slot_);
+      }
+      ThrowIfError(builder_.Add(decoded_, figure.face.frames, name_));
+    }
     return Event::kFrame;
   }
   double fps() const override { return fps_; }
@@ -106,13 +162,31 @@ class BitstreamReader final : public TrackSource::Reader {
     options.source_name = name;
     return options;
   }
+  // The next decoded plane into decoded_ (kFrame), or kNeedMoreData, or kEnd.
+  Event NextPlane() {
+    auto event = decoder_.Next(decoded_);
+    PrintNewWarnings(decoder_.warnings(), printed_);
+    switch (ValueOrThrow(std::move(event))) {
+      case codec::DecodeEvent::kFrame: return Event::kFrame;
+      case codec::DecodeEvent::kNeedMoreData: return Event::kNeedMoreData;
+      case codec::DecodeEvent::kEndOfStream: return Event::kEnd;
+    }
+    return Event::kEnd;
+  }
+
   std::string name_;
   codec::StreamDecoder decoder_;
   codec::DecodedFrame decoded_;
   codec::TrackBuilder builder_;
+  codec::BodyTrackBuilder body_builder_;
   std::vector<FapFrame> ready_;  // frames of the last plane (and the slots skipped before it)
   size_t next_ = 0;
   bool ended_ = false;
+  bool probed_ = false;
+  bool pending_ = false;  // decoded_ holds the probed plane, not yet used
+  bool figure_ = false;
+  bool warned_body_ = false;
+  int64_t body_first_slot_ = 0;
   double fps_ = codec::kDefaultStreamFrameRate;
   bool have_fps_ = false;
   size_t printed_ = 0;
@@ -188,6 +262,23 @@ bool TrackSource::Next(FapFrame& frame) {
     switch (reader_->Next(frame)) {
       case Event::kFrame: return true;
       case Event::kEnd: return false;
+      case Event::kNeedMoreData: Fill(); break;
+    }
+  }
+}
+
+bool TrackSource::IsFigureStream() {
+  while (reader_->Probe() == Event::kNeedMoreData) Fill();
+  return reader_->is_figure();
+}
+
+TrackSource::Figure TrackSource::ReadFigure() {
+  if (!IsFigureStream()) throw CliError(name_ + ": internal error: not a stream with body data");
+  Figure figure;
+  for (;;) {
+    switch (reader_->NextFigure(figure)) {
+      case Event::kFrame: break;
+      case Event::kEnd: return figure;
       case Event::kNeedMoreData: Fill(); break;
     }
   }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "fba/bap_track.h"
 #include "fba/fap_track.h"
 
 namespace fba::cli {
@@ -24,6 +25,21 @@ class TrackSource {
 
   // The next frame, or false at the end of the track. Throws CliError on bad input.
   bool Next(FapFrame& frame);
+
+  // Whether the input is an .fba stream whose first plane with data carries a body part (object
+  // mask 2 or 3): such a stream plays as a figure (ReadFigure). Reads as far as that plane; a
+  // face stream then plays through Next as before. A face stream whose body part starts later
+  // plays its face only, with a warning when the body appears.
+  bool IsFigureStream();
+  // The whole of a figure stream (IsFigureStream), decoded as `fba decode` writes its .bap and
+  // .fap tracks, on the body's frames: body.frames[i] and face.frames[i - face_offset] share a
+  // frame slot. Reading it whole lets the camera frame the whole motion.
+  struct Figure {
+    BapTrack body;  // fps: its first plane's rate; angle_unit 1e-5 rad (the stream carries none)
+    FapTrack face;  // empty for a body-only stream
+    size_t face_offset = 0;  // body frames before the face's first
+  };
+  Figure ReadFigure();
 
   // The frame rate: a .fap file's header (or the headerless default), or the first plane's
   // rate of an .fba stream (D's default when it sends none). Known once Next returned a frame.
