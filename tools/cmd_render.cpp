@@ -1,5 +1,6 @@
 // fba render: plays a FAP track (.fap, or .fba decoded on the fly) on a face model into an MP4,
 // a Y4M or a folder of PNGs; frame by frame, so `fba render - -o -` plays a pipe into a pipe.
+// An .fba stream with body data plays on the figure instead (tools/cmd_body.cpp).
 // fba compare: FAP-domain error between two tracks and, with --render, PSNR/SSIM of their
 // renders and an optional side-by-side video.
 #include <algorithm>
