@@ -168,12 +168,7 @@ Status Encoder::PlanFaceIntra(PendingFrame& f, bool choose) {
   // will hold them at this plane) when it does not.
   plan_.face_limits = state_.ranges;
   plan_.face_limits.BeginIntraPlane(q);
-  if (options_.ranges != RangeChoice::kDefaults) {
-    MinMaxSets widest;
-    widest.present = {true, true, true, true};
-    for (auto& set : widest.codes) set.fill(kMaxRangeCode);
-    plan_.face_limits.ApplyMinMax(widest, plan.coded, q);
-  }
+  if (options_.ranges != RangeChoice::kDefaults) plan_.face_limits.ApplyMinMax(MinMaxSets::Widest(), plan.coded, q);
   if (choose) {
     const FapFrame* next = pending_.size() > 1 ? &pending_[1].input : nullptr;
     ChooseIntraLevels(plan, f.frame, next, steps_, [this](int fap) { return ErrorBound(fap); }, plan_.face_limits);
@@ -200,10 +195,7 @@ Status Encoder::PlanBodyIntra(PendingFrame& f, bool choose) {
   plan.coded = f.body.mask;
   // Ranges persist in D: the limits are the state's with code 31 for the masked BAPs.
   plan_.body_limits = body_state_.ranges;
-  BapMinMaxSets widest;
-  widest.present = {true, true, true, true};
-  for (auto& set : widest.codes) set.fill(kMaxRangeCode);
-  plan_.body_limits.ApplyCodes(widest, plan.coded, BapRangeScaler(q));
+  plan_.body_limits.ApplyCodes(BapMinMaxSets::Widest(), plan.coded, BapRangeScaler(q));
   if (choose) {
     const BapFrame* next = pending_.size() > 1 ? &pending_[1].body_input : nullptr;
     ChooseIntraLevels(plan, f.body, next, body_steps_, [this](int bap) { return BodyErrorBound(bap); },

@@ -53,6 +53,14 @@ struct RangeCodeSets {
   std::array<bool, kNumMinMaxSets> present{};
   std::array<std::array<uint8_t, kSlots>, kNumMinMaxSets> codes{};  // [set][parameter number]
   bool operator==(const RangeCodeSets&) const = default;
+  // Every set present at code 31: the widest ranges a 5-bit code reaches (the encoder's limits
+  // while it plans an intra plane).
+  static RangeCodeSets Widest() {
+    RangeCodeSets sets;
+    sets.present.fill(true);
+    for (auto& set : sets.codes) set.fill(kMaxRangeCode);
+    return sets;
+  }
 };
 using MinMaxSets = RangeCodeSets<kNumFaps + 1>;
 using BapMinMaxSets = RangeCodeSets<kNumBaps + 1>;

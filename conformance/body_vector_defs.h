@@ -18,17 +18,6 @@
 
 namespace fba::conformance {
 
-inline BapMask BapMaskOf(std::initializer_list<int> baps) {
-  BapMask m;
-  for (int b : baps) m.set(static_cast<size_t>(b - 1));
-  return m;
-}
-inline BapMask BapMaskRange(int first, int last) {
-  BapMask m;
-  for (int b = first; b <= last; ++b) m.set(static_cast<size_t>(b - 1));
-  return m;
-}
-
 // A bounded random walk per masked BAP in steps of about 2 degrees (1e-5 rad: 3491) for
 // rotations and of 40 for translations and extension BAPs, within +-limit (rotations) or
 // +-limit / 100.
@@ -92,10 +81,9 @@ inline std::vector<uint8_t> EncodeBody(BodyEncodeJob job) {
 
 // Writes a stream plane by plane with the codec's own state, for plane sequences the encoder
 // will not make (mixed object masks, missing ranges, mask type 2).
-class BodyRawStream {
+// The start code, the raw bits and Finish() are RawStream's.
+class BodyRawStream : public RawStream {
  public:
-  BodyRawStream() { w_.PutBits(codec::kObjectStartCode, 32); }
-  codec::BitWriter& bits() { return w_; }
   // One plane of `object_mask` from `face` and `body` (the parts it carries). Intra planes take
   // the given intra headers (written as they are); P planes code against the parts' states.
   void Plane(bool intra, int object_mask, const FapFrame& face, const codec::IntraFaceHeader& face_header,
@@ -105,9 +93,9 @@ class BodyRawStream {
     h.object_mask = object_mask;
     if (intra && (object_mask & codec::kObjectMaskFaps)) h.face = face_header;
     if (intra && object_mask == codec::kObjectMaskBaps) h.body = body_header;
-    codec::WriteVisitor fixed(w_);
+    codec::WriteVisitor fixed(bits());
     (void)codec::VisitPlaneHeader(fixed, h);
-    codec::AcWriteVisitor coded(w_, nullptr);
+    codec::AcWriteVisitor coded(bits(), nullptr);
     if (object_mask & codec::kObjectMaskFaps) {
       if (intra) face_.ApplyIntraHeader(face_header);
       codec::PlaneSymbols symbols{};  // a value no range holds leaves its symbol 0, not garbage
@@ -127,14 +115,7 @@ class BodyRawStream {
       (void)codec::VisitBodyData(coded, body_.active(), intra, body_.models, symbols);
     }
   }
-  std::vector<uint8_t> Finish() {
-    w_.StuffToByteBoundary();
-    w_.PutBits(codec::kEndCode, 32);
-    return w_.TakeCompleteBytes();
-  }
-
  private:
-  codec::BitWriter w_;
   codec::CodingState face_;
   codec::BodyCodingState body_;
 };
@@ -154,8 +135,7 @@ inline codec::IntraFaceHeader FaceHeader(int fap_quant, const FapMask& mask) {
   h.fap_quant = fap_quant;
   h.mask = mask;
   h.mask_type = codec::ChooseMaskTypes(mask, codec::kGroupMask, false);
-  h.minmax.present = {true, true, true, true};
-  for (auto& set : h.minmax.codes) set.fill(31);
+  h.minmax = codec::MinMaxSets::Widest();
   return h;
 }
 

@@ -401,8 +401,8 @@ std::string_view BqpTableName(BqpTable table) {
 }
 
 std::optional<BqpTable> BqpTableByName(std::string_view name) {
-  if (name == "reference") return BqpTable::kReference;
-  if (name == "standard") return BqpTable::kStandard;
+  for (BqpTable table : kBqpTables)
+    if (name == BqpTableName(table)) return table;
   return std::nullopt;
 }
 

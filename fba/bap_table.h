@@ -4,6 +4,7 @@
 // Source: the team's fba-bap.md §3.3 (pred scale), §4 (the BAPs), §5 (groups), §6 (BQP tables).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -39,6 +40,7 @@ enum class BqpTable : uint8_t {
   kReference,  // the table the reference encoder and decoder compile ("experiment"); the default
   kStandard,   // the disabled branch labelled "standard" (64/128 where the reference has 170 or 2)
 };
+inline constexpr std::array<BqpTable, 2> kBqpTables = {BqpTable::kReference, BqpTable::kStandard};
 std::string_view BqpTableName(BqpTable table);  // "reference", "standard"
 std::optional<BqpTable> BqpTableByName(std::string_view name);
 

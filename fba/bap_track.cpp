@@ -1,10 +1,24 @@
 #include "fba/bap_track.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 namespace fba {
+
+BapMask BapMaskOf(std::initializer_list<int> baps) {
+  BapMask mask;
+  for (int bap : baps)
+    if (bap >= 1 && bap <= kNumBaps) mask.set(static_cast<size_t>(bap - 1));
+  return mask;
+}
+
+BapMask BapMaskRange(int first, int last) {
+  BapMask mask;
+  for (int bap = std::max(first, 1); bap <= std::min(last, kNumBaps); ++bap) mask.set(static_cast<size_t>(bap - 1));
+  return mask;
+}
 
 std::string_view BapAngleUnitName(BapAngleUnit unit) {
   return unit == BapAngleUnit::kRadian1e5 ? "1e-5 rad" : "100000 = 180 deg";
@@ -15,7 +29,7 @@ std::string_view BapAngleUnitOption(BapAngleUnit unit) {
 }
 
 std::optional<BapAngleUnit> BapAngleUnitByName(std::string_view name) {
-  for (BapAngleUnit unit : {BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5})
+  for (BapAngleUnit unit : kBapAngleUnits)
     if (name == BapAngleUnitName(unit) || name == BapAngleUnitOption(unit)) return unit;
   return std::nullopt;
 }

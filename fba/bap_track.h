@@ -11,6 +11,7 @@
 #include <array>
 #include <bitset>
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,12 +23,17 @@ namespace fba {
 
 // Which BAPs a frame carries. Bit (n - 1) is BAP n (BAP-number order, not coding order).
 using BapMask = std::bitset<kNumBaps>;
+// Masks by BAP number: a list ({4, 14, 32}) and a closed range (32..47). Numbers outside
+// 1..kNumBaps are ignored.
+BapMask BapMaskOf(std::initializer_list<int> baps);
+BapMask BapMaskRange(int first, int last);
 
 // The unit of rotation values (translations and extension BAPs have none of ours, §4).
 enum class BapAngleUnit : uint8_t {
   kRadian1e5,    // 1e-5 rad: 314159 = 180 degrees (3.1 and 2.1 files, Greta, [memory] ISO)
   kHalfTurn1e5,  // 100000 = 180 degrees, i.e. pi * 1e-5 rad (VREng's 3.2 files, the EPFL 1999 file)
 };
+inline constexpr std::array<BapAngleUnit, 2> kBapAngleUnits = {BapAngleUnit::kRadian1e5, BapAngleUnit::kHalfTurn1e5};
 std::string_view BapAngleUnitName(BapAngleUnit unit);                   // "1e-5 rad", "100000 = 180 deg"
 std::optional<BapAngleUnit> BapAngleUnitByName(std::string_view name);  // also "rad1e5", "halfturn"
 std::string_view BapAngleUnitOption(BapAngleUnit unit);                  // "rad1e5", "halfturn"

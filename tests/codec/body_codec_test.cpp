@@ -20,7 +20,7 @@ namespace {
 
 BapMask EveryMaskType() {
   // Group 1 full (type 3), groups 2, 6, 19 and 20 partial (type 1), the others absent (type 0).
-  return BapRange(1, 3) | BapMaskOf({4, 14, 32, 38, 42, 181, 184, 186, 190, 208});
+  return BapMaskRange(1, 3) | BapMaskOf({4, 14, 32, 38, 42, 181, 184, 186, 190, 208});
 }
 
 std::string Hex(const std::vector<uint8_t>& bytes) {
@@ -63,7 +63,7 @@ TEST(BodyCodec, WorkedExampleOfSection37) {
 }
 
 TEST(BodyCodec, RoundTripsWithinHalfAStep) {
-  const std::vector<BapMask> masks = {EveryMaskType(), BapRange(1, 186), BapRange(1, 296), BapMask{}};
+  const std::vector<BapMask> masks = {EveryMaskType(), BapMaskRange(1, 186), BapMaskRange(1, 296), BapMask{}};
   for (const BapMask& mask : masks) {
     for (const BqpTable table : {BqpTable::kReference, BqpTable::kStandard}) {
       for (const int q : {1, 4, 31}) {
@@ -204,7 +204,7 @@ TEST(BodyCodec, AJumpNoPredictionCanCarryStartsAnIntraPlane) {
 }
 
 TEST(BodyCodec, MaskChangesStartIntraPlanes) {
-  BapTrack t = SmoothBody(3, 30, BapRange(32, 47));
+  BapTrack t = SmoothBody(3, 30, BapMaskRange(32, 47));
   for (size_t i = 10; i < 20; ++i) t.frames[i].clear(40);
   t.frames[25] = BapFrame{};  // an empty mask: every group type 0, the segment is "01"
   t.frames[25].frame_number = 25;

@@ -14,7 +14,7 @@
 namespace fba::codec {
 namespace {
 
-BapMask Arms() { return BapRange(32, 39) | BapRange(42, 47) | BapRange(184, 186); }
+BapMask Arms() { return BapMaskRange(32, 39) | BapMaskRange(42, 47) | BapMaskRange(184, 186); }
 
 // Where the plane start codes (00 00 01 BB) are.
 std::vector<size_t> PlaneStartCodes(const std::vector<uint8_t>& s) {
@@ -60,7 +60,7 @@ TEST(BodyStream, ResyncSkipsADamagedPeriodToTheNextPlaneStartCode) {
 }
 
 TEST(BodyStream, StreamingAFullBodyUsesBoundedMemory) {
-  const BapTrack track = SmoothBody(32, 3000, BapRange(1, kNumStandardBaps), 0.5);
+  const BapTrack track = SmoothBody(32, 3000, BapMaskRange(1, kNumStandardBaps), 0.5);
   EncoderOptions opt;
   opt.intra_period = 250;
   auto enc = EncodeBodyTrack(track, opt);

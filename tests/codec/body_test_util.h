@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <initializer_list>
 #include <random>
 #include <vector>
 
@@ -14,17 +13,6 @@
 #include "fba/bap_track.h"
 
 namespace fba::codec {
-
-inline BapMask BapMaskOf(std::initializer_list<int> baps) {
-  BapMask m;
-  for (int b : baps) m.set(static_cast<size_t>(b - 1));
-  return m;
-}
-inline BapMask BapRange(int first, int last) {
-  BapMask m;
-  for (int b = first; b <= last; ++b) m.set(static_cast<size_t>(b - 1));
-  return m;
-}
 
 // A smooth motion per masked BAP: rotations within about +-120 degrees (1e-5 rad), the root
 // translations within +-1500, extension BAPs within +-1500; a little noise.
