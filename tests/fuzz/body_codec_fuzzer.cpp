@@ -13,22 +13,11 @@
 
 #include "codec/decoder.h"
 #include "codec/encoder.h"
+#include "byte_source.h"
 
 namespace {
 
-class ByteSource {
- public:
-  ByteSource(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  uint32_t Next(uint32_t bound) {  // 0..bound-1; zeros once the input is used up
-    uint32_t v = 0;
-    for (int i = 0; i < 3; ++i) v = (v << 8) | (pos_ < size_ ? data_[pos_++] : 0);
-    return bound ? v % bound : 0;
-  }
-
- private:
-  const uint8_t* data_;
-  size_t size_, pos_ = 0;
-};
+using ByteSource = fba::fuzz::ByteSource<3>;  // the corpus's format: 3 bytes per choice
 
 void DecodeDamaged(std::span<const uint8_t> stream, const fba::codec::DecoderOptions& options) {
   const fba::codec::DecodeResult whole = fba::codec::DecodeStream(stream, options);

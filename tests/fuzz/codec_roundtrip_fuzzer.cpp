@@ -9,25 +9,9 @@
 
 #include "codec/decoder.h"
 #include "codec/encoder.h"
+#include "byte_source.h"
 
-namespace {
-
-class ByteSource {
- public:
-  ByteSource(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  uint32_t Next(uint32_t bound) {  // 0..bound-1; zeros once the input is used up
-    uint32_t v = 0;
-    for (int i = 0; i < 2; ++i) v = (v << 8) | (pos_ < size_ ? data_[pos_++] : 0);
-    return bound ? v % bound : 0;
-  }
-  bool empty() const { return pos_ >= size_; }
-
- private:
-  const uint8_t* data_;
-  size_t size_, pos_ = 0;
-};
-
-}  // namespace
+using ByteSource = fba::fuzz::ByteSource<2>;  // the corpus's format: 2 bytes per choice
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   ByteSource in(data, size);
