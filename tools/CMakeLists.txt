@@ -11,6 +11,9 @@ target_link_libraries(fba PRIVATE fba_core fba_codec fba_synthesis fba_render fb
 # fba bench --recognition poses feature points as the analysis benchmark does (tools/analysis_bench).
 target_link_libraries(fba PRIVATE fba_analysis_harness)
 target_compile_definitions(fba PRIVATE FBA_VERSION="${PROJECT_VERSION}")
+# CLI11 2.1 is header-only and every file that includes it compiles its validators again (about
+# half of each cmd_*.cpp's compile time): a unity build compiles it once per batch of files.
+set_target_properties(fba PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 install(TARGETS fba RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # tools/data/demo.fap is compiled into the binary (`fba demo` must run from any folder);

@@ -7,23 +7,18 @@
 #include <sstream>
 
 #include "tools/svg_plot.h"
+#include "tools/text_format.h"
 
 namespace fba::bench {
 namespace {
+
+using cli::FormatFixed;
 
 using cli::PlotPanel;
 using cli::PlotSeries;
 using cli::RenderSvgPlot;
 
-std::string Fixed(double v, int decimals) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string Opt(const std::optional<double>& v, int decimals) { return v ? Fixed(*v, decimals) : ""; }
+std::string Opt(const std::optional<double>& v, int decimals) { return v ? FormatFixed(*v, decimals) : ""; }
 
 std::string Dash(std::string s) { return s.empty() ? "-" : s; }
 
@@ -72,9 +67,9 @@ std::string FormatTable(const BenchResult& result, const std::vector<BenchSettin
       line.note = "n/a: " + *r.not_available;
     } else {
       line.cells.insert(line.cells.end(),
-                        {std::to_string(r.bytes), Fixed(r.bits_per_frame, 1), Fixed(r.kbit_per_s, 3),
-                         r.vs_zlib9 > 0 ? Fixed(r.vs_zlib9, 2) : "-", Fixed(r.fap_max, 0), Fixed(r.fap_rms, 2),
-                         Fixed(r.fap_psnr, 1), Dash(Opt(r.psnr, 2)), Dash(Opt(r.ssim, 4)),
+                        {std::to_string(r.bytes), FormatFixed(r.bits_per_frame, 1), FormatFixed(r.kbit_per_s, 3),
+                         r.vs_zlib9 > 0 ? FormatFixed(r.vs_zlib9, 2) : "-", FormatFixed(r.fap_max, 0), FormatFixed(r.fap_rms, 2),
+                         FormatFixed(r.fap_psnr, 1), Dash(Opt(r.psnr, 2)), Dash(Opt(r.ssim, 4)),
                          Dash(Opt(r.encode_fps, 0)), Dash(Opt(r.decode_fps, 0))});
     }
     lines.push_back(std::move(line));
@@ -110,15 +105,15 @@ std::string FullCsv(const BenchResult& result, const std::vector<BenchSetting>& 
     const BenchSetting& s = settings[r.setting];
     out << CsvField(r.input) << ',' << CsvField(s.name) << ',' << CsvField(s.series) << ','
         << (s.quant >= 0 ? std::to_string(s.quant) : "") << ','
-        << (s.intra_period > 0 ? std::to_string(s.intra_period) : "") << ',' << r.frames << ',' << Fixed(r.fps, 3)
+        << (s.intra_period > 0 ? std::to_string(s.intra_period) : "") << ',' << r.frames << ',' << FormatFixed(r.fps, 3)
         << ',';
     if (r.not_available) {
       out << std::string(13, ',') << CsvField("n/a: " + *r.not_available) << "\n";  // 13 empty columns
       continue;
     }
-    out << r.bits << ',' << r.bytes << ',' << Fixed(r.bits_per_frame, 3) << ',' << Fixed(r.kbit_per_s, 4) << ','
-        << (r.vs_zlib9 > 0 ? Fixed(r.vs_zlib9, 3) : "") << ',' << Fixed(r.fap_max, 0) << ','
-        << Fixed(r.fap_rms, 4) << ',' << Fixed(r.fap_psnr, 2) << ','
+    out << r.bits << ',' << r.bytes << ',' << FormatFixed(r.bits_per_frame, 3) << ',' << FormatFixed(r.kbit_per_s, 4) << ','
+        << (r.vs_zlib9 > 0 ? FormatFixed(r.vs_zlib9, 3) : "") << ',' << FormatFixed(r.fap_max, 0) << ','
+        << FormatFixed(r.fap_rms, 4) << ',' << FormatFixed(r.fap_psnr, 2) << ','
         << (s.quant > 0 ? std::to_string(r.quantiser_bound) : "") << ',' << Opt(r.psnr, 3) << ','
         << Opt(r.ssim, 5) << ',' << Opt(r.encode_fps, 0) << ',' << Opt(r.decode_fps, 0) << ",\n";
   }
@@ -133,7 +128,7 @@ std::string SizesCsv(const BenchResult& result, const std::vector<BenchSetting>&
     if (r.not_available)
       out << "n/a,n/a\n";
     else
-      out << r.bits << ',' << Fixed(r.bits_per_frame, 3) << "\n";
+      out << r.bits << ',' << FormatFixed(r.bits_per_frame, 3) << "\n";
   }
   return out.str();
 }

@@ -13,15 +13,12 @@
 #include "tools/bench_core.h"
 #include "tools/bench_inputs.h"
 #include "tools/bench_report.h"
+#include "tools/text_format.h"
 
 namespace fba::bench {
 namespace {
 
-std::string Format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+using cli::FormatNumber;
 
 // Frames out of the streaming decoder (what a player consumes), without building a track.
 size_t DecodeFrames(const std::vector<uint8_t>& bytes) {
@@ -193,11 +190,11 @@ std::string FormatBodyTable(const std::vector<BodyBenchRow>& rows) {
       continue;
     }
     const bool coded = r.bap_quant >= 0;
-    auto speed = [](const std::optional<double>& v) { return v ? Format("%.0f", *v) : std::string("-"); };
+    auto speed = [](const std::optional<double>& v) { return v ? FormatNumber("%.0f", *v) : std::string("-"); };
     std::snprintf(line, sizeof line, "%-28s %-11s %8.1f %8.3f %7.2f %9s %9s %8s %8s %6s %9s %9s\n", input.c_str(),
                   r.setting.c_str(), r.bits_per_frame, r.kbit_per_s, r.vs_zlib9,
-                  coded ? Format("%.0f", r.max_error).c_str() : "0", coded ? Format("%.1f", r.rms_error).c_str() : "0",
-                  coded ? Format("%.3f", r.max_degrees).c_str() : "0", coded ? Format("%.3f", r.rms_degrees).c_str() : "0",
+                  coded ? FormatNumber("%.0f", r.max_error).c_str() : "0", coded ? FormatNumber("%.1f", r.rms_error).c_str() : "0",
+                  coded ? FormatNumber("%.3f", r.max_degrees).c_str() : "0", coded ? FormatNumber("%.3f", r.rms_degrees).c_str() : "0",
                   coded ? std::to_string(r.bound).c_str() : "", speed(r.encode_fps).c_str(), speed(r.decode_fps).c_str());
     out += line;
   }
@@ -210,17 +207,17 @@ std::string BodyCsv(const std::vector<BodyBenchRow>& rows) {
       "max_degrees,rms_degrees,quant_bound,encode_fps,decode_fps,note\n";
   for (const BodyBenchRow& r : rows) {
     const bool coded = r.bap_quant >= 0 && !r.not_available;
-    auto opt = [](const std::optional<double>& v) { return v ? Format("%.0f", *v) : std::string(); };
+    auto opt = [](const std::optional<double>& v) { return v ? FormatNumber("%.0f", *v) : std::string(); };
     out += CsvField(r.input) + "," + r.setting + "," + (r.bap_quant >= 0 ? std::to_string(r.bap_quant) : "") + "," +
            (r.intra_period ? std::to_string(r.intra_period) : "") + "," + std::to_string(r.frames) + "," +
-           Format("%g", r.fps) + ",";
+           FormatNumber("%g", r.fps) + ",";
     if (r.not_available) {
       out += ",,,,,,,,,,," + CsvField("n/a: " + *r.not_available) + "\n";
       continue;
     }
-    out += std::to_string(r.bits) + "," + Format("%.2f", r.bits_per_frame) + "," + Format("%.4f", r.kbit_per_s) + "," +
-           Format("%.3f", r.vs_zlib9) + "," + Format("%.0f", r.max_error) + "," + Format("%.3f", r.rms_error) + "," +
-           Format("%.4f", r.max_degrees) + "," + Format("%.4f", r.rms_degrees) + "," +
+    out += std::to_string(r.bits) + "," + FormatNumber("%.2f", r.bits_per_frame) + "," + FormatNumber("%.4f", r.kbit_per_s) + "," +
+           FormatNumber("%.3f", r.vs_zlib9) + "," + FormatNumber("%.0f", r.max_error) + "," + FormatNumber("%.3f", r.rms_error) + "," +
+           FormatNumber("%.4f", r.max_degrees) + "," + FormatNumber("%.4f", r.rms_degrees) + "," +
            (coded ? std::to_string(r.bound) : "") + "," + opt(r.encode_fps) + "," + opt(r.decode_fps) + ",\n";
   }
   return out;

@@ -16,6 +16,7 @@
 #include "tools/body_bench.h"
 #include "tools/commands.h"
 #include "tools/recognition_bench.h"
+#include "tools/render_common.h"
 
 namespace fba::cli {
 namespace {
@@ -36,16 +37,6 @@ struct BenchArgs {
   std::string loop = "all";
   bool check = false;
 };
-
-void ParseSize(const std::string& text, bench::BenchOptions& options) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1 ||
-      w > render::kMaxImageSide || h > render::kMaxImageSide)
-    throw CliError("--size '" + text + "': expected WxH with each side 1.." + std::to_string(render::kMaxImageSide));
-  options.width = w;
-  options.height = h;
-}
 
 void CheckSweep(const BenchArgs& args) {
   for (int q : args.quants)
@@ -112,7 +103,9 @@ void RunBench(const BenchArgs& args) {
   bench::BenchOptions options;
   options.render = !args.no_render;
   options.timing = !args.no_timing;
-  ParseSize(args.size, options);
+  const Size size = ParseSize(args.size);
+  options.width = size.width;
+  options.height = size.height;
   const bool tty = isatty(2);
   if (tty)
     options.progress = [](size_t done, size_t total) {

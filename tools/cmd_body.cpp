@@ -21,6 +21,7 @@
 #include "fba/render/face_model.h"
 #include "fba/render/metrics.h"
 #include "fba/video/video_writer.h"
+#include "tools/bap_options.h"
 #include "tools/body_commands.h"
 #include "tools/commands.h"
 #include "tools/render_common.h"
@@ -39,21 +40,10 @@ bool HasSuffix(const std::string& path, const std::string& suffix) {
   return true;
 }
 
-void PrintWarnings(const std::vector<std::string>& warnings) {
-  for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
-}
-
 body::AxisSigns ParseAxes(const std::string& text) {
   if (text == "table") return body::AxisSigns::kTable;
   if (text == "positive") return body::AxisSigns::kPositive;
   throw CliError("--bap-axes '" + text + "': expected table or positive");
-}
-
-std::optional<BapAngleUnit> ParseAngleUnit(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  const auto unit = BapAngleUnitByName(text);
-  if (!unit) throw CliError("--bap-angle-unit '" + text + "': expected rad1e5 or halfturn");
-  return unit;
 }
 
 // --joint-map: a built-in map's name, or a map file; unset: the built-in map that fits.
@@ -75,7 +65,7 @@ body::Bvh ReadBvh(const std::string& path) {
 BapTrack ReadBap(const std::string& path, const BodyCliOptions& options) {
   BapReadOptions read_options;
   read_options.source_name = path;
-  read_options.angle_unit = ParseAngleUnit(options.bap_angle_unit);
+  read_options.angle_unit = ParseBapAngleUnit(options.bap_angle_unit);
   BapReadResult read = ValueOrThrow(ReadBapFile(path, read_options));
   PrintWarnings(read.warnings);
   return std::move(read.track);
@@ -140,8 +130,9 @@ bool IsBodyInput(const std::string& path) { return HasSuffix(path, ".bap") || Ha
 void AddBodyOptions(CLI::App* command, BodyCliOptions& options, bool render) {
   command->add_option("--bap-axes", options.bap_axes,
                       "body tracks: how a BAP turns its joint: table (the BAP table's axis signs, default) or positive");
-  command->add_option("--bap-angle-unit", options.bap_angle_unit,
-                      "a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: by the file");
+  AddBapAngleUnitOption(command, options.bap_angle_unit,
+                        "a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: by the "
+                        "file");
   command->add_option("--joint-map", options.joint_map,
                       "a .bvh input's joint map: a map file, or 'cmu' / 'hanim'; default: the built-in map that fits");
   if (render)
@@ -208,7 +199,7 @@ void RunBodyRender(const BodyRenderRequest& request, const BodyCliOptions& optio
 void RunFigureStreamRender(const BodyRenderRequest& request, const BodyCliOptions& options, TrackSource& source) {
   if (!options.joint_map.empty()) throw CliError("--joint-map applies to .bvh inputs; " + source.name() + " is a stream");
   ParseAxes(options.bap_axes);
-  const std::optional<BapAngleUnit> unit = ParseAngleUnit(options.bap_angle_unit);
+  const std::optional<BapAngleUnit> unit = ParseBapAngleUnit(options.bap_angle_unit);
   // The whole stream is decoded first: the camera frames the whole motion (face streams play
   // frame by frame).
   TrackSource::Figure figure = source.ReadFigure();

@@ -32,14 +32,12 @@
 #include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
+#include "tools/bap_options.h"
 #include "tools/commands.h"
+#include "tools/track_summary.h"
 
 namespace fba::cli {
 namespace {
-
-void PrintWarnings(const std::vector<std::string>& warnings) {
-  for (const std::string& w : warnings) std::fprintf(stderr, "fba: warning: %s\n", w.c_str());
-}
 
 // Whether a path or its text is a .bap file: by extension, else (standard input, other names)
 // by its first mask line.
@@ -50,21 +48,10 @@ bool IsBapInput(const std::string& path, std::string_view text) {
   return LooksLikeBapText(text);
 }
 
-BqpTable TableByName(const std::string& name) {
-  const std::optional<BqpTable> table = BqpTableByName(name);
-  if (!table) throw CliError("--bqp-table " + name + ": expected reference or standard");
-  return *table;
-}
-
-std::optional<BapAngleUnit> UnitByName(const std::string& name) {
-  if (name.empty()) return std::nullopt;
-  return BapAngleUnitByName(name);
-}
-
 BapTrack ReadBapInput(const std::string& path, const std::string& text, const std::string& unit) {
   BapReadOptions options;
   options.source_name = path == "-" ? "<stdin>" : path;
-  options.angle_unit = UnitByName(unit);
+  options.angle_unit = ParseBapAngleUnit(unit);
   BapReadResult read = ValueOrThrow(ReadBapText(text, options));
   PrintWarnings(read.warnings);
   if (read.track.frames.empty()) throw CliError(options.source_name + ": no frames to encode");
@@ -129,7 +116,7 @@ void RunEncode(const EncodeArgs& a) {
                                          : codec::kObjectMaskFaps;
   opt.fap_quant = a.quant;
   opt.bap_quant = a.bap_quant;
-  opt.bqp_table = TableByName(a.bqp_table);
+  opt.bqp_table = ParseBqpTable(a.bqp_table);
   opt.max_error = a.max_error;
   opt.intra_period = a.intra_period;
   opt.plane_start_codes = a.start_codes;
@@ -188,7 +175,7 @@ void RunDecode(const DecodeArgs& a) {
   opt.source_name = name;
   opt.lr_copy = !a.no_lr_copy;
   opt.resync = a.resync;
-  opt.bqp_table = TableByName(a.bqp_table);
+  opt.bqp_table = ParseBqpTable(a.bqp_table);
   const std::optional<BapDialect> dialect = BapDialectByName(a.bap_dialect);
   if (!dialect) throw CliError("--bap-dialect " + a.bap_dialect + ": expected one of " + BapDialectNames());
   const bool output_is_bap = std::filesystem::path(a.output).extension() == ".bap";
@@ -205,7 +192,7 @@ void RunDecode(const DecodeArgs& a) {
   track.name = is_stdin ? "fba" : std::filesystem::path(name).stem().string();
   BapTrack body;
   body.name = track.name;
-  body.angle_unit = *BapAngleUnitByName(a.bap_angle_unit);
+  body.angle_unit = *ParseBapAngleUnit(a.bap_angle_unit);
   size_t planes = 0;
   codec::DecodedFrame frame;
   std::vector<uint8_t> chunk(1 << 16);
@@ -295,14 +282,12 @@ void AddCodecCommands(CLI::App& app) {
   enc->add_option("--bap-quant", enc_args->bap_quant, "bap_quant 0..31 for body planes (default 1; 0 = unquantised, "
                                                       "for values within +-1860 only)")
       ->check(CLI::Range(0, 31));
-  enc->add_option("--bqp-table", enc_args->bqp_table,
-                  "BAP step table: reference (the reference decoder's, default) or standard (the disabled one); "
-                  "not in the stream, so decode with the same --bqp-table")
-      ->check(CLI::IsMember({"reference", "standard"}));
-  enc->add_option("--bap-angle-unit", enc_args->bap_angle_unit,
-                  "unit of the .bap file's rotations (rad1e5 or halfturn; default: the file's comment, else by its "
-                  "version); values are coded as written")
-      ->check(CLI::IsMember({"rad1e5", "halfturn"}));
+  AddBqpTableOption(enc, enc_args->bqp_table,
+                    "BAP step table: reference (the reference decoder's, default) or standard (the disabled one); "
+                    "not in the stream, so decode with the same --bqp-table");
+  AddBapAngleUnitOption(enc, enc_args->bap_angle_unit,
+                        "unit of the .bap file's rotations (rad1e5 or halfturn; default: the file's comment, else by "
+                        "its version); values are coded as written");
   enc->add_option("-o,--output", enc_args->output, "output .fba file ('-' for standard output)")->required();
   enc->add_option("--quant", enc_args->quant, "fap_quant 0..31 (0 = lossless; default 1)")
       ->check(CLI::Range(0, 31));
@@ -337,14 +322,12 @@ void AddCodecCommands(CLI::App& app) {
   dec->add_option("--bap-dialect", dec_args->bap_dialect,
                   "dialect of the .bap written: canonical (default), visage, vreng, greta (fba/bap_file.h)")
       ->check(CLI::IsMember({"canonical", "visage", "vreng", "greta"}));
-  dec->add_option("--bqp-table", dec_args->bqp_table,
-                  "BAP step table the stream was made with: reference (default) or standard; nothing in a stream "
-                  "says which, and the other table scales 102 BAPs")
-      ->check(CLI::IsMember({"reference", "standard"}));
-  dec->add_option("--bap-angle-unit", dec_args->bap_angle_unit,
-                  "unit of the decoded rotations (the stream has none): rad1e5 (1e-5 rad, default) or halfturn; "
-                  "used when a dialect converts units")
-      ->check(CLI::IsMember({"rad1e5", "halfturn"}));
+  AddBqpTableOption(dec, dec_args->bqp_table,
+                    "BAP step table the stream was made with: reference (default) or standard; nothing in a stream "
+                    "says which, and the other table scales 102 BAPs");
+  AddBapAngleUnitOption(dec, dec_args->bap_angle_unit,
+                        "unit of the decoded rotations (the stream has none): rad1e5 (1e-5 rad, default) or "
+                        "halfturn; used when a dialect converts units");
   dec->add_flag("--resync", dec_args->resync, "on a corrupt plane, skip to the next plane start code and go on");
   dec->add_flag("--no-lr-copy", dec_args->no_lr_copy,
                 "do not copy a left/right FAP to its missing twin (on by default, as the reference decoder)");

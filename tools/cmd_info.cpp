@@ -9,6 +9,7 @@
 #include "fba/bap_file.h"
 #include "fba/fap_file.h"
 #include "fba/file_io.h"
+#include "tools/bap_options.h"
 #include "tools/bap_summary.h"
 #include "tools/commands.h"
 #include "tools/track_summary.h"
@@ -43,7 +44,7 @@ void PrintWarningsRow(const std::vector<std::string>& warnings) {
 void RunBapInfo(const InfoArgs& args, std::string_view text) {
   BapReadOptions options;
   options.source_name = args.path;
-  if (!args.bap_angle_unit.empty()) options.angle_unit = BapAngleUnitByName(args.bap_angle_unit);
+  options.angle_unit = ParseBapAngleUnit(args.bap_angle_unit);
   const BapReadResult read = ValueOrThrow(ReadBapText(text, options));
   std::vector<std::string> warnings = read.warnings;
   if (args.fps_given) {
@@ -71,13 +72,13 @@ bool HasFbaStartCode(std::string_view bytes) {
 
 void RunInfo(const InfoArgs& args) {
   if (HasFbaExtension(args.path)) {
-    PrintStreamInfo(args.path, *BqpTableByName(args.bqp_table));
+    PrintStreamInfo(args.path, ParseBqpTable(args.bqp_table));
     return;
   }
   const std::string text = ValueOrThrow(ReadWholeFile(args.path));
   if (HasFbaStartCode(text)) {
     if (args.path == "-") throw CliError("-: an .fba stream on standard input is not supported by info; give its path");
-    PrintStreamInfo(args.path, *BqpTableByName(args.bqp_table));
+    PrintStreamInfo(args.path, ParseBqpTable(args.bqp_table));
     return;
   }
   if (HasExtension(args.path, ".bap") || (!HasExtension(args.path, ".fap") && LooksLikeBapText(text))) {
@@ -112,14 +113,12 @@ void AddInfoCommand(CLI::App& app) {
       ->required();
   info->add_option("--fps", args->fps, "frame rate for a .fap file without header (default 25)")
       ->check(CLI::Range(1e-3, 1000.0));
-  info->add_option("--bap-angle-unit", args->bap_angle_unit,
-                   "unit of a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: "
-                   "the file's '# angle unit:' comment, else halfturn for version 3.2 and rad1e5 otherwise")
-      ->check(CLI::IsMember({"rad1e5", "halfturn"}));
-  info->add_option("--bqp-table", args->bqp_table,
-                   "BAP step table of an .fba stream's body planes: reference (the reference decoder's, default) or "
-                   "standard; nothing in a stream says which")
-      ->check(CLI::IsMember({"reference", "standard"}));
+  AddBapAngleUnitOption(info, args->bap_angle_unit,
+                        "unit of a .bap file's rotations: rad1e5 (1e-5 rad) or halfturn (100000 = 180 deg); default: "
+                        "the file's '# angle unit:' comment, else halfturn for version 3.2 and rad1e5 otherwise");
+  AddBqpTableOption(info, args->bqp_table,
+                    "BAP step table of an .fba stream's body planes: reference (the reference decoder's, default) "
+                    "or standard; nothing in a stream says which");
   info->callback([args, info] {
     args->fps_given = info->count("--fps") > 0;
     RunInfo(*args);

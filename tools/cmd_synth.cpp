@@ -13,6 +13,7 @@
 #include "synthesis/synthesize.h"
 #include "synthesis/text_lines.h"
 #include "tools/commands.h"
+#include "tools/text_format.h"
 #include "tools/track_summary.h"
 
 namespace fba::cli {
@@ -64,12 +65,6 @@ struct SynthArgs {
   EmotionSources sources;
 };
 
-std::string Fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 void RunSynth(const SynthArgs& args) {
   const int modes = !args.timeline_path.empty() + !args.emotion.empty() + args.angle.has_value() + args.mixed;
   if (modes != 1) throw CliError("synth: give exactly one of TIMELINE, --emotion NAME, --angle DEG or --mixed");
@@ -114,7 +109,7 @@ void RunSynth(const SynthArgs& args) {
       << " angles" << (args.blinks ? ", blinks" : "") << ")\n";
   for (size_t k = 0; k < timeline.keys.size(); ++k) {
     const syn::Keyframe& key = timeline.keys[k];
-    out << "  " << Fixed(key.time, 2) << " s  " << resolved[k].label << ": " << resolved[k].rule << '\n';
+    out << "  " << FormatFixed(key.time, 2) << " s  " << resolved[k].label << ": " << resolved[k].rule << '\n';
   }
   out << '\n';
   TrackOrigin origin;
@@ -133,7 +128,7 @@ struct ProfilesArgs {
 
 void PrintProfile(const syn::ResolvedEmotion& emotion) {
   std::cout << emotion.label << ": " << emotion.rule << "\n";
-  std::cout << "  activation " << Fixed(emotion.activation, 2) << ", " << emotion.profile.ranges.size()
+  std::cout << "  activation " << FormatFixed(emotion.activation, 2) << ", " << emotion.profile.ranges.size()
             << " FAPs\n";
   if (emotion.profile.ranges.empty()) return;
   std::printf("  %3s  %-22s %-5s %9s %9s\n", "FAP", "name", "unit", "low", "high");
@@ -154,7 +149,7 @@ void RunProfiles(const ProfilesArgs& args) {
   if (args.list) {
     std::printf("%-16s %10s %10s %7s  %-9s %s\n", "word", "activation", "evaluation", "angle", "category",
                 "source");
-    auto cell = [](const std::optional<double>& v) { return v ? Fixed(*v, 1) : std::string("-"); };
+    auto cell = [](const std::optional<double>& v) { return v ? FormatFixed(*v, 1) : std::string("-"); };
     for (const syn::EmotionWord& w : words.all())
       std::printf("%-16s %10s %10s %7s  %-9s %s\n", w.word.c_str(), cell(w.activation).c_str(),
                   cell(w.evaluation).c_str(), cell(w.angle).c_str(),

@@ -23,9 +23,12 @@
 #include "tools/analysis_bench/closed_loop.h"
 #include "tools/recognition_corpus.h"
 #include "tools/svg_plot.h"
+#include "tools/text_format.h"
 
 namespace fba::bench {
 namespace {
+
+using cli::FormatFixed;
 
 namespace syn = fba::synthesis;
 
@@ -41,12 +44,6 @@ double ThreadSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-std::string Num(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
 }
 
 std::string Quote(const std::string& s) {
@@ -78,7 +75,7 @@ std::vector<Item> ClosedLoopItems(const syn::WordTable& words, syn::AngleSet ang
   for (int a = 1; a <= syn::kNumArchetypes; ++a)
     for (double activation : kScaledActivations) {
       Item item;
-      item.name = std::string(ExpressionName(a)) + "@" + Num(activation, 0);
+      item.name = std::string(ExpressionName(a)) + "@" + FormatFixed(activation, 0);
       item.group = "archetype-scaled";
       item.truth = {a, 0};
       item.activation = activation;
@@ -429,8 +426,8 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
   const std::array<std::pair<const char*, double>, 5> unit_pixels = {
       {{"IRISD", px.irisd}, {"ES", px.es}, {"ENS", px.ens}, {"MNS", px.mns}, {"MW", px.mw}}};
   for (const auto& [unit, p] : unit_pixels) {
-    row("noise_model", "", "1", unit, "pixels_per_fap_unit", Num(p, 5));
-    row("noise_model", "", "1", unit, "fap_units_per_pixel", Num(std::sqrt(2.0) / p, 3));
+    row("noise_model", "", "1", unit, "pixels_per_fap_unit", FormatFixed(p, 5));
+    row("noise_model", "", "1", unit, "fap_units_per_pixel", FormatFixed(std::sqrt(2.0) / p, 3));
   }
 
   std::string& report = result.report;
@@ -442,7 +439,7 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
             " words) x " + std::to_string(options.seeds.size()) +
             " seeds, 3 s tracks at 25 fps; apex and neutral frames scored.\n";
   report += "Noise: sigma px of landmark noise at 512x512 = sqrt(2) sigma / (px per FAP unit) FAP units per FAP:";
-  for (const auto& [unit, p] : unit_pixels) report += " " + std::string(unit) + " " + Num(std::sqrt(2.0) / p, 1);
+  for (const auto& [unit, p] : unit_pixels) report += " " + std::string(unit) + " " + FormatFixed(std::sqrt(2.0) / p, 1);
   report += " (per px)\n\n";
 
   const render::FaceModel face = render::DefaultFace();
@@ -453,7 +450,7 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
   loop.camera = &camera;
   std::vector<cli::PlotSeries> accuracy_series;
   std::vector<ThresholdRow> thresholds;  // of the first path, for the plot
-  const std::string cal_noise = Num(options.calibration_noise_px, 1);
+  const std::string cal_noise = FormatFixed(options.calibration_noise_px, 1);
   for (const LoopPath path : options.paths) {
     loop.path = path;
     const std::string test_set(LoopPathName(path)), calibration_set = test_set + "-calibration";
@@ -476,16 +473,16 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
     if (!options.calibration_seeds.empty()) {
       report += "Threshold (calibration seeds, sigma " + cal_noise + " px): neutral frames called none / apex frames right\n";
       for (const ThresholdRow& r : path_thresholds) {
-        row("threshold", calibration_set, cal_noise, Num(r.threshold, 3), "neutral_none", Num(r.neutral_none, 4));
-        row("threshold", calibration_set, cal_noise, Num(r.threshold, 3), "apex_right", Num(r.apex_right, 4));
-        report += "  " + Num(r.threshold, 3) + "  " + Num(100 * r.neutral_none, 1) + " %  " + Num(100 * r.apex_right, 1) +
-                  " %  J = " + Num(r.neutral_none + r.apex_right - 1, 4) + "\n";
+        row("threshold", calibration_set, cal_noise, FormatFixed(r.threshold, 3), "neutral_none", FormatFixed(r.neutral_none, 4));
+        row("threshold", calibration_set, cal_noise, FormatFixed(r.threshold, 3), "apex_right", FormatFixed(r.apex_right, 4));
+        report += "  " + FormatFixed(r.threshold, 3) + "  " + FormatFixed(100 * r.neutral_none, 1) + " %  " + FormatFixed(100 * r.apex_right, 1) +
+                  " %  J = " + FormatFixed(r.neutral_none + r.apex_right - 1, 4) + "\n";
       }
-      row("threshold_choice", calibration_set, cal_noise, "max J, middle of ties", "chosen", Num(chosen, 3));
+      row("threshold_choice", calibration_set, cal_noise, "max J, middle of ties", "chosen", FormatFixed(chosen, 3));
       row("threshold_choice", calibration_set, cal_noise, "library default", "kDefaultRecognitionThreshold",
-          Num(syn::kDefaultRecognitionThreshold, 3));
-      report += "  rule: the largest neutral-none + apex-right, the middle of ties -> " + Num(chosen, 3) +
-                " (library default " + Num(syn::kDefaultRecognitionThreshold, 3) + ")\n\n";
+          FormatFixed(syn::kDefaultRecognitionThreshold, 3));
+      report += "  rule: the largest neutral-none + apex-right, the middle of ties -> " + FormatFixed(chosen, 3) +
+                " (library default " + FormatFixed(syn::kDefaultRecognitionThreshold, 3) + ")\n\n";
     }
 
     const size_t first_series = accuracy_series.size();
@@ -498,7 +495,7 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
     for (double noise : options.noise_px) {
       Tally tally;
       FBA_RETURN_IF_ERROR(RunItems(loop, recognizer, options.seeds, noise, tally));
-      const std::string n = Num(noise, 1);
+      const std::string n = FormatFixed(noise, 1);
       // Confusion: true archetype (apex frames of the archetype tracks) and neutral, against the label.
       report += test_set + ", sigma " + n + " px: frames at the apex (archetype tracks) and neutral frames (all tracks)\n";
       report += "  true \\ recognised";
@@ -558,7 +555,7 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
           {"word_apex_right_at_calibrated_threshold", tally.RightAt(chosen, {"word-category", "word-blend"}), 4},
       };
       for (const Metric& m : metrics) {
-        row("summary", test_set, n, m.name, "value", Num(m.value, m.decimals));
+        row("summary", test_set, n, m.name, "value", FormatFixed(m.value, m.decimals));
         char line[160];
         if (m.decimals == 4) std::snprintf(line, sizeof line, "  %-42s %6.1f %%\n", m.name.c_str(), 100 * m.value);
         else if (m.decimals == 3) std::snprintf(line, sizeof line, "  %-42s %6.2f\n", m.name.c_str(), m.value);
@@ -568,8 +565,8 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
       report += "\n";
       for (const auto& [word, counts] : tally.word_counts) {
         row("words", test_set, n, word, "apex_frames", std::to_string(counts[0]));
-        row("words", test_set, n, word, "right", Num(Rate(counts[1], counts[0]), 4));
-        row("words", test_set, n, word, "activation_error_median", Num(Median(tally.word_errors[word]), 3));
+        row("words", test_set, n, word, "right", FormatFixed(Rate(counts[1], counts[0]), 4));
+        row("words", test_set, n, word, "activation_error_median", FormatFixed(Median(tally.word_errors[word]), 3));
       }
       series[0].x.push_back(noise), series[0].y.push_back(100 * top_rate("archetype"));
       series[1].x.push_back(noise), series[1].y.push_back(100 * group_rate("archetype-scaled"));
@@ -586,7 +583,7 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
       row("word_truth", "", "", item.name,
           std::string(ExpressionName(item.truth.primary)) +
               (item.truth.secondary ? "/" + std::string(ExpressionName(item.truth.secondary)) : ""),
-          Num(item.activation, 1));
+          FormatFixed(item.activation, 1));
 
   if (!options.corpus_dir.empty())
     FBA_RETURN_IF_ERROR(AppendCorpusTables(options.corpus_dir, words, recognizer_options, row, report));

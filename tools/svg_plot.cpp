@@ -1,4 +1,5 @@
 #include "tools/svg_plot.h"
+#include "tools/text_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,12 +27,6 @@ std::string Escape(const std::string& s) {
     }
   }
   return out;
-}
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
 }
 
 // "Nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
@@ -117,33 +112,33 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
   auto pxl = [&](double l) { return ox + kLeft + (l - xmin) / (xmax - xmin) * pw; };
   auto py = [&](double y) { return kTop + ph - ((std::isinf(y) ? y_inf : y) - ymin) / (ymax - ymin) * ph; };
 
-  svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='22' text-anchor='middle' font-size='15' "
+  svg << "<text x='" << FormatFixed(ox + kLeft + pw / 2, 2) << "' y='22' text-anchor='middle' font-size='15' "
       << "font-weight='bold'>" << Escape(panel.title) << "</text>\n";
-  svg << "<rect x='" << Num(ox + kLeft) << "' y='" << Num(kTop) << "' width='" << Num(pw) << "' height='"
-      << Num(ph) << "' fill='none' stroke='#333'/>\n";
+  svg << "<rect x='" << FormatFixed(ox + kLeft, 2) << "' y='" << FormatFixed(kTop, 2) << "' width='" << FormatFixed(pw, 2) << "' height='"
+      << FormatFixed(ph, 2) << "' fill='none' stroke='#333'/>\n";
   for (double t : xticks) {
-    svg << "<line x1='" << Num(pxl(t)) << "' y1='" << Num(kTop) << "' x2='" << Num(pxl(t)) << "' y2='"
-        << Num(kTop + ph) << "' stroke='#ddd'/>\n";
-    svg << "<text x='" << Num(pxl(t)) << "' y='" << Num(kTop + ph + 16) << "' text-anchor='middle' "
+    svg << "<line x1='" << FormatFixed(pxl(t), 2) << "' y1='" << FormatFixed(kTop, 2) << "' x2='" << FormatFixed(pxl(t), 2) << "' y2='"
+        << FormatFixed(kTop + ph, 2) << "' stroke='#ddd'/>\n";
+    svg << "<text x='" << FormatFixed(pxl(t), 2) << "' y='" << FormatFixed(kTop + ph + 16, 2) << "' text-anchor='middle' "
         << "font-size='11'>" << (panel.log_x ? LogTickLabel(t) : TickLabel(t, xstep)) << "</text>\n";
   }
   for (double t = ymin; t <= tick_top + ystep * 1e-6; t += ystep) {
-    svg << "<line x1='" << Num(ox + kLeft) << "' y1='" << Num(py(t)) << "' x2='" << Num(ox + kLeft + pw)
-        << "' y2='" << Num(py(t)) << "' stroke='#ddd'/>\n";
-    svg << "<text x='" << Num(ox + kLeft - 6) << "' y='" << Num(py(t) + 4) << "' text-anchor='end' "
+    svg << "<line x1='" << FormatFixed(ox + kLeft, 2) << "' y1='" << FormatFixed(py(t), 2) << "' x2='" << FormatFixed(ox + kLeft + pw, 2)
+        << "' y2='" << FormatFixed(py(t), 2) << "' stroke='#ddd'/>\n";
+    svg << "<text x='" << FormatFixed(ox + kLeft - 6, 2) << "' y='" << FormatFixed(py(t) + 4, 2) << "' text-anchor='end' "
         << "font-size='11'>" << TickLabel(t, ystep) << "</text>\n";
   }
   if (any_inf) {
-    svg << "<line x1='" << Num(ox + kLeft) << "' y1='" << Num(py(y_inf)) << "' x2='" << Num(ox + kLeft + pw)
-        << "' y2='" << Num(py(y_inf)) << "' stroke='#999' stroke-dasharray='2,3'/>\n";
-    svg << "<text x='" << Num(ox + kLeft - 6) << "' y='" << Num(py(y_inf) + 4)
+    svg << "<line x1='" << FormatFixed(ox + kLeft, 2) << "' y1='" << FormatFixed(py(y_inf), 2) << "' x2='" << FormatFixed(ox + kLeft + pw, 2)
+        << "' y2='" << FormatFixed(py(y_inf), 2) << "' stroke='#999' stroke-dasharray='2,3'/>\n";
+    svg << "<text x='" << FormatFixed(ox + kLeft - 6, 2) << "' y='" << FormatFixed(py(y_inf) + 4, 2)
         << "' text-anchor='end' font-size='11'>inf</text>\n";
-    svg << "<text x='" << Num(ox + kLeft + 4) << "' y='" << Num(py(y_inf) - 4) << "' font-size='10' fill='#666'>"
+    svg << "<text x='" << FormatFixed(ox + kLeft + 4, 2) << "' y='" << FormatFixed(py(y_inf) - 4, 2) << "' font-size='10' fill='#666'>"
         << Escape(panel.infinity_label) << "</text>\n";
   }
-  svg << "<text x='" << Num(ox + kLeft + pw / 2) << "' y='" << Num(kPanelH - 12)
+  svg << "<text x='" << FormatFixed(ox + kLeft + pw / 2, 2) << "' y='" << FormatFixed(kPanelH - 12, 2)
       << "' text-anchor='middle' font-size='13'>" << Escape(panel.x_label) << "</text>\n";
-  svg << "<text transform='translate(" << Num(ox + 18) << "," << Num(kTop + ph / 2)
+  svg << "<text transform='translate(" << FormatFixed(ox + 18, 2) << "," << FormatFixed(kTop + ph / 2, 2)
       << ") rotate(-90)' text-anchor='middle' font-size='13'>" << Escape(panel.y_label) << "</text>\n";
 
   int legend_row = 0;
@@ -155,12 +150,12 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
       const bool inf_y = any_inf && std::isinf(s.y[i]) && s.y[i] > 0;
       if (!std::isfinite(xv(s.x[i])) || (!std::isfinite(s.y[i]) && !inf_y)) continue;
-      points += Num(px(s.x[i])) + "," + Num(py(s.y[i])) + " ";
+      points += FormatFixed(px(s.x[i]), 2) + "," + FormatFixed(py(s.y[i]), 2) + " ";
       if (s.markers_only)
-        svg << "<rect x='" << Num(px(s.x[i]) - 4) << "' y='" << Num(py(s.y[i]) - 4)
+        svg << "<rect x='" << FormatFixed(px(s.x[i]) - 4, 2) << "' y='" << FormatFixed(py(s.y[i]) - 4, 2)
             << "' width='8' height='8' fill='" << colour << "'/>\n";
       else
-        svg << "<circle cx='" << Num(px(s.x[i])) << "' cy='" << Num(py(s.y[i])) << "' r='2.5' fill='" << colour
+        svg << "<circle cx='" << FormatFixed(px(s.x[i]), 2) << "' cy='" << FormatFixed(py(s.y[i]), 2) << "' r='2.5' fill='" << colour
             << "'/>\n";
     }
     if (!s.markers_only && !points.empty())
@@ -170,13 +165,13 @@ void RenderPanel(std::ostringstream& svg, const PlotPanel& panel, double ox) {
     const double ly = kTop + 8 + 16 * static_cast<double>(legend_row++);
     const double lx = ox + kLeft + pw + 12;
     if (s.markers_only)
-      svg << "<rect x='" << Num(lx + 6) << "' y='" << Num(ly - 4) << "' width='8' height='8' fill='" << colour
+      svg << "<rect x='" << FormatFixed(lx + 6, 2) << "' y='" << FormatFixed(ly - 4, 2) << "' width='8' height='8' fill='" << colour
           << "'/>\n";
     else
-      svg << "<line x1='" << Num(lx) << "' y1='" << Num(ly) << "' x2='" << Num(lx + 20) << "' y2='" << Num(ly)
+      svg << "<line x1='" << FormatFixed(lx, 2) << "' y1='" << FormatFixed(ly, 2) << "' x2='" << FormatFixed(lx + 20, 2) << "' y2='" << FormatFixed(ly, 2)
           << "' stroke='" << colour << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='" + s.dash + "'" : std::string())
           << "/>\n";
-    svg << "<text x='" << Num(lx + 25) << "' y='" << Num(ly + 4) << "' font-size='11'>" << Escape(s.label)
+    svg << "<text x='" << FormatFixed(lx + 25, 2) << "' y='" << FormatFixed(ly + 4, 2) << "' font-size='11'>" << Escape(s.label)
         << "</text>\n";
   }
 }
@@ -187,8 +182,8 @@ std::string RenderSvgPlot(const std::vector<PlotPanel>& panels) {
   std::ostringstream svg;
   const double width = kPanelW * static_cast<double>(std::max<size_t>(1, panels.size()));
   svg << "<?xml version='1.0' encoding='UTF-8'?>\n"
-      << "<svg xmlns='http://www.w3.org/2000/svg' width='" << Num(width) << "' height='" << Num(kPanelH)
-      << "' viewBox='0 0 " << Num(width) << " " << Num(kPanelH) << "' font-family='sans-serif'>\n"
+      << "<svg xmlns='http://www.w3.org/2000/svg' width='" << FormatFixed(width, 2) << "' height='" << FormatFixed(kPanelH, 2)
+      << "' viewBox='0 0 " << FormatFixed(width, 2) << " " << FormatFixed(kPanelH, 2) << "' font-family='sans-serif'>\n"
       << "<rect width='100%' height='100%' fill='white'/>\n";
   for (size_t i = 0; i < panels.size(); ++i) RenderPanel(svg, panels[i], kPanelW * static_cast<double>(i));
   svg << "</svg>\n";

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <iostream>
 #include <ostream>
 #include <string>
 
@@ -113,5 +114,7 @@ void PrintTrackSummary(std::ostream& out, const FapTrack& track, const TrackSumm
 void PrintWarnings(std::ostream& err, const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) err << "fba: warning: " << w << '\n';
 }
+
+void PrintWarnings(const std::vector<std::string>& warnings) { PrintWarnings(std::cerr, warnings); }
 
 }  // namespace fba::cli

@@ -79,6 +79,7 @@ void PrintTrackSummary(std::ostream& out, const FapTrack& track, const TrackSumm
 
 // One "fba: warning: ..." line per warning, for stderr.
 void PrintWarnings(std::ostream& err, const std::vector<std::string>& warnings);
+void PrintWarnings(const std::vector<std::string>& warnings);  // on std::cerr
 
 // Shortest text that reads back as the same double (25 -> "25", 29.97 -> "29.97").
 std::string FormatNumber(double value);
