@@ -44,6 +44,9 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps) {
         ->check(CLI::Range(0.01, 1000.0));
   cmd->add_option("--smooth", args.smooth, "temporal smoothing: Gaussian sigma in seconds (default 0 = off)")
       ->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--symmetry", args.symmetry,
+                  "fit: least scale of the prior on left-right FAP differences, FAP units (default 7.7; 0 = none)")
+      ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--model", args.model, "face model of the fit: 'default' or a Candide-3 .wfm file");
 }
 
@@ -60,6 +63,7 @@ AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& ar
   options.method = args.method == "table2" ? an::Method::kTable2 : an::Method::kFit;
   options.fps = args.fps;
   options.smooth_seconds = args.smooth;
+  options.symmetry_stddev = args.symmetry;
   options.model = &out.model;
   ParseNeutral(args.neutral, options);
   out.points = ValueOrThrow(an::ReadLandmarkFile(path, LandmarkOptionsOf(args)));

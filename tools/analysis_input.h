@@ -19,9 +19,10 @@ struct AnalysisArgs {
   std::string method = "fit", format = "auto", neutral, neutral_file, model = "default";
   bool two_d = false;
   double fps = 0, smooth = 0;  // fps: the output's frame rate, 0 = from the input
+  double symmetry = analysis::kDefaultSymmetryStddev;  // fit: least scale of the paired-FAP prior
 };
 
-// --method, --format, --2d, --neutral, --neutral-file, --smooth, --model (and --fps when asked:
+// --method, --format, --2d, --neutral, --neutral-file, --smooth, --symmetry, --model (and --fps when asked:
 // `fba recognize` keeps --fps for a headerless .fap).
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps);
 

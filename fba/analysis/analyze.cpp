@@ -285,6 +285,10 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
   if (options.fps < 0 || options.fps > 1000) return InvalidArgument("frame rate must be in (0, 1000]");
   if (!(options.smooth_seconds >= 0) || options.smooth_seconds > 60)
     return InvalidArgument("smoothing must be 0..60 seconds");
+  if (!(options.bound_noise >= 0) || !std::isfinite(options.bound_noise))
+    return InvalidArgument("the noise of the bound must be a finite number >= 0");
+  if (!(options.symmetry_stddev >= 0) || !std::isfinite(options.symmetry_stddev))
+    return InvalidArgument("the scale of the symmetry prior must be a finite number >= 0 (0: none)");
   const render::FaceModel default_model = options.model ? render::FaceModel{} : render::DefaultFace();
   const render::FaceModel& model = options.model ? *options.model : default_model;
 
@@ -319,6 +323,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     for (size_t i = 0; i < track.frames.size(); ++i)
       if (track.frames[i].valid) valid.push_back(i);
     const size_t samples = std::min<size_t>(valid.size(), kNoiseSampleFrames);
+    fit->SampleSymmetry();
     for (size_t k = 0; k < samples; ++k) {
       const detail::FitFrame r = fit->Fit(frame.Apply(track.frames[valid[k * valid.size() / samples]].points));
       if (r.noise_variance >= 0) variances.push_back(r.noise_variance);
@@ -327,7 +332,9 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
       std::nth_element(variances.begin(), variances.begin() + static_cast<ptrdiff_t>(variances.size() / 2), variances.end());
       fit->SetNoise(std::sqrt(variances[variances.size() / 2]));
     }
+    fit->SetSymmetryFloor(options.symmetry_stddev);
     fit->Restart();
+    fit->SetBoundNoise(options.bound_noise);
   } else {
     if (rigid.size() < 3)
       return InvalidArgument(track.source + ": the head-pose alignment needs 3 of the rigid points 3.7, 3.8, 3.11, "
@@ -364,6 +371,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     FrameEstimate estimate;
     estimate.confidence = f.confidence;
     std::array<double, kNumFaps> values = held;
+    std::array<double, kNumFaps> bound{};
     if (f.valid) {
       const FeaturePointSet points = frame.Apply(f.points);
       bool ok = false;
@@ -372,6 +380,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
         estimate.converged = r.converged;
         estimate.residual = r.residual;
         ok = r.converged || r.residual > 0;
+        bound = r.bound;
         if (ok)
           for (size_t k = 0; k < static_cast<size_t>(kNumFaps); ++k)
             if (result.estimated.test(k)) values[k] = r.values[k];
@@ -396,6 +405,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     held = values;
     result.values.push_back(values);
     result.frames.push_back(estimate);
+    if (fit && options.bound_noise > 0) result.bounds.push_back(estimate.valid ? bound : std::array<double, kNumFaps>{});
   }
   if (track.invalid_rows > 0)
     result.notes.push_back(std::to_string(track.invalid_rows) + " frames without landmarks hold the previous values");

@@ -37,6 +37,20 @@ std::string_view MethodName(Method method);  // "table2", "fit"
 inline constexpr double kDefaultFps = 25.0;
 inline constexpr double kMaxStreamFps = 255.0 + 15.0 / 16.0;
 
+// kFit: a Gaussian prior on the difference of every coupled pair of FAPs, N(0, s^2): left and
+// right (stretch_l / stretch_r_cornerlip, close_t_l / close_t_r_eyelid, ...; MPEG-4's sign
+// conventions make a mirror-symmetric movement equal values) and the inner and outer lip
+// contour (stretch_l_cornerlip / stretch_l_cornerlip_o, 4 / 51, ...; lips of even thickness
+// move both alike). Weighed against the points like the fit's N(0, 300^2) prior on each value,
+// by (landmark noise / s)^2, so exact points are still fitted exactly. Where the two agree
+// their evidence is pooled (each FAP gets close to half the noise variance of its own point).
+// Each pair's s is measured on the track, as the noise is: the RMS difference of the first
+// pass's (unregularised) estimates less the part the noise explains, so a face the points show
+// asymmetric (a one-sided smile) keeps its asymmetry; and s is never below
+// kDefaultSymmetryStddev, the synthesis' RMS left-right difference on calibration cases the
+// benchmark does not evaluate (fba-analysis-bench --calibrate; README "Method").
+inline constexpr double kDefaultSymmetryStddev = 7.7;
+
 struct AnalysisOptions {
   Method method = Method::kFit;
   // Neutral reference, in order of preference:
@@ -50,6 +64,14 @@ struct AnalysisOptions {
   double smooth_seconds = 0;
   // The face model of the fit; nullptr = the built-in default face.
   const render::FaceModel* model = nullptr;
+  // kFit: also report, per frame, the Cramer-Rao lower bound of each fitted FAP's standard
+  // deviation for landmark noise of this standard deviation per coordinate (in the input's
+  // units; pixels for 2-D): no unbiased estimate from these points can do better (head pose a
+  // nuisance, no prior). 0 = not computed.
+  double bound_noise = 0;
+  // kFit: the least scale of the prior on left-right differences (kDefaultSymmetryStddev), FAP
+  // units; 0 = no such prior (each side measured from its own points only).
+  double symmetry_stddev = kDefaultSymmetryStddev;
   std::string track_name = "fba_analyze";
 };
 
@@ -73,6 +95,9 @@ struct AnalysisResult {
   FapMask estimated;                 // the FAPs the method measured (head rotation included)
   std::vector<std::array<double, kNumFaps>> values;  // unrounded estimates per frame, [n - 1]
   std::vector<FrameEstimate> frames;
+  // With AnalysisOptions::bound_noise > 0: per frame the bound of each estimated FAP, subject FAP
+  // units [n - 1] (infinite where the points do not determine it; 0 on frames not fitted).
+  std::vector<std::array<double, kNumFaps>> bounds;
   NeutralReport neutral;
   FapUnits units;                    // of the neutral face, in the input's units
   int dimensions = 3;

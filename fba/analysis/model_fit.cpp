@@ -8,6 +8,7 @@
 #include "fba/analysis/model_fit.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -103,15 +104,49 @@ struct ModelFit::ImageJacobian {
 };
 
 struct ModelFit::Solver {
-  std::vector<int> points;  // indices into points_
-  double lambda = 0;        // the ridge on the FAP values
-  Eigen::MatrixXd gain;     // (H)^-1 J^T
-  Eigen::MatrixXd prior;    // (H)^-1 Lambda, FAP columns
+  std::vector<int> points;    // indices into points_
+  double lambda = 0;          // the ridge on the pose and on each FAP value
+  Eigen::MatrixXd precision;  // the prior's precision on the FAP values: lambda I + the symmetry priors
+  Eigen::MatrixXd j;          // 3-D: the Jacobian in the face's frame
+  Eigen::MatrixXd gain;       // (H)^-1 J^T
+  Eigen::MatrixXd prior;      // (H)^-1 Lambda, FAP columns
+  // 3-D: the FAP block of (J^T J)^-1 (the covariance of an unbiased estimate per unit noise
+  // variance, in the face's frame), once asked.
+  std::optional<Eigen::MatrixXd> unit_covariance;
 };
 
 ModelFit::ModelFit(ModelFit&&) noexcept = default;
 ModelFit& ModelFit::operator=(ModelFit&&) noexcept = default;
 ModelFit::~ModelFit() = default;
+
+std::optional<int> RightPartner(int fap) {
+  if (fap < kFirstLowLevelFap || fap >= kNumFaps) return std::nullopt;
+  // Token by token: "l" -> "r", "lm" -> "rm"; a pair when that names the next FAP.
+  const std::string_view name = Fap(fap).name;
+  std::string mirrored;
+  bool changed = false;
+  for (size_t start = 0; start <= name.size();) {
+    size_t end = name.find('_', start);
+    if (end == std::string_view::npos) end = name.size();
+    std::string token(name.substr(start, end - start));
+    if (token == "l" || token == "lm") {
+      token[0] = 'r';
+      changed = true;
+    }
+    mirrored += (start ? "_" : "") + token;
+    start = end + 1;
+  }
+  if (changed && Fap(fap + 1).name == mirrored) return fap + 1;
+  return std::nullopt;
+}
+
+std::optional<int> OuterPartner(int fap) {
+  if (fap < kFirstLowLevelFap || fap > kNumFaps) return std::nullopt;
+  const std::string outer = std::string(Fap(fap).name) + "_o";
+  for (int other = kFirstLowLevelFap; other <= kNumFaps; ++other)
+    if (Fap(other).name == outer) return other;
+  return std::nullopt;
+}
 
 FapMask FitEstimable(const render::FaceModel& model, const std::vector<FeaturePointId>& tracked, int dims) {
   std::vector<uint32_t> vertices;
@@ -181,11 +216,17 @@ Result<ModelFit> ModelFit::Create(const render::FaceModel& model, const FeatureP
     fit.column_scale_.push_back(scale);
   }
   for (int fap : kHeadFaps) fit.estimated_.set(static_cast<size_t>(fap - 1));
+  for (size_t l = 0; l < fit.faps_.size(); ++l)
+    for (const auto partner : {RightPartner(fit.faps_[l]), OuterPartner(fit.faps_[l])}) {
+      if (!partner) continue;
+      const auto r = std::find(fit.faps_.begin(), fit.faps_.end(), *partner);
+      if (r != fit.faps_.end()) fit.pairs_.push_back({static_cast<int>(l), static_cast<int>(r - fit.faps_.begin())});
+    }
   fit.v_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(fit.faps_.size()));
   return fit;
 }
 
-const ModelFit::Solver& ModelFit::SolverFor(const Subset& subset) {
+ModelFit::Solver& ModelFit::SolverFor(const Subset& subset) {
   auto& slot = solvers_[subset];
   if (slot) return *slot;
   auto solver = std::make_unique<Solver>();
@@ -211,27 +252,34 @@ const ModelFit::Solver& ModelFit::SolverFor(const Subset& subset) {
   }
   const double lambda = std::pow(noise_ / kFitPriorStddev, 2);
   solver->lambda = lambda;
+  solver->precision = lambda * Eigen::MatrixXd::Identity(m, m);
+  for (size_t k = 0; k < pairs_.size() && k < pair_stddev_.size(); ++k) {
+    const auto [l, r] = pairs_[k];
+    const double symmetry = std::pow(noise_ / pair_stddev_[k], 2);
+    solver->precision(l, l) += symmetry;
+    solver->precision(r, r) += symmetry;
+    solver->precision(l, r) -= symmetry;
+    solver->precision(r, l) -= symmetry;
+  }
   Eigen::MatrixXd h = j.transpose() * j;
   Eigen::MatrixXd ridge = Eigen::MatrixXd::Zero(np + m, m);
-  for (int c = 0; c < np + m; ++c) h(c, c) += lambda;
-  for (int c = 0; c < m; ++c) ridge(np + c, c) = lambda;
+  for (int c = 0; c < np; ++c) h(c, c) += lambda;
+  h.bottomRightCorner(m, m) += solver->precision;
+  ridge.bottomRows(m) = solver->precision;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(h);
   solver->gain = ldlt.solve(j.transpose());
   solver->prior = ldlt.solve(ridge);
+  if (d == 3) solver->j = std::move(j);
   slot = std::move(solver);
   return *slot;
 }
 
 // The Jacobian of the image-plane residuals at the current pose (the FAP columns are the
 // neutral pose's, turned and scaled with the head), and its regularised normal equations.
-void ModelFit::FactorImageJacobian(const Solver& solver, const Subset& subset, const std::vector<Eigen::Vector3d>& y) {
+Eigen::MatrixXd ModelFit::ImageJacobianAtPose(const Solver& solver, const std::vector<Eigen::Vector3d>& y) const {
   const int np = pose_params_, m = static_cast<int>(faps_.size());
   const size_t n = points_.size();
-  auto f = std::make_unique<ImageJacobian>();
-  f->subset = subset;
-  f->rotation = rotation_;
-  f->scale = scale_;
-  f->j = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * solver.points.size()), np + m);
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * solver.points.size()), np + m);
   const Eigen::Matrix3d sr = scale_ * rotation_;
   for (size_t k = 0; k < solver.points.size(); ++k) {
     const auto i = static_cast<size_t>(solver.points[k]);
@@ -242,21 +290,32 @@ void ModelFit::FactorImageJacobian(const Solver& solver, const Subset& subset, c
     const Eigen::Vector3d grow = sr * yc;
     for (int a = 0; a < 2; ++a) {
       const auto row = static_cast<Eigen::Index>(2 * k + static_cast<size_t>(a));
-      f->j.block(row, 0, 1, 3) = turn.row(a);
-      f->j(row, 3 + a) = 1;
-      f->j(row, np - 1) = grow(a);
+      j.block(row, 0, 1, 3) = turn.row(a);
+      j(row, 3 + a) = 1;
+      j(row, np - 1) = grow(a);
     }
     for (int c = 0; c < m; ++c) {
       const Eigen::Vector3d g = sr * jacobian_[static_cast<size_t>(c) * n + i];
-      f->j(2 * static_cast<Eigen::Index>(k), np + c) = g.x();
-      f->j(2 * static_cast<Eigen::Index>(k) + 1, np + c) = g.y();
+      j(2 * static_cast<Eigen::Index>(k), np + c) = g.x();
+      j(2 * static_cast<Eigen::Index>(k) + 1, np + c) = g.y();
     }
   }
+  return j;
+}
+
+void ModelFit::FactorImageJacobian(const Solver& solver, const Subset& subset, const std::vector<Eigen::Vector3d>& y) {
+  const int np = pose_params_, m = static_cast<int>(faps_.size());
+  auto f = std::make_unique<ImageJacobian>();
+  f->subset = subset;
+  f->rotation = rotation_;
+  f->scale = scale_;
+  f->j = ImageJacobianAtPose(solver, y);
   const double ridge = solver.lambda * scale_ * scale_;
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(np + m, np + m);
   h.selfadjointView<Eigen::Lower>().rankUpdate(f->j.transpose());
   h = h.selfadjointView<Eigen::Lower>();
-  for (int c = 0; c < np + m; ++c) h(c, c) += ridge;
+  for (int c = 0; c < np; ++c) h(c, c) += ridge;
+  h.bottomRightCorner(m, m) += (scale_ * scale_) * solver.precision;
   f->ldlt.compute(h);
   f->fap_selector = Eigen::MatrixXd::Zero(np + m, m);
   for (int c = 0; c < m; ++c) f->fap_selector(np + c, c) = 1;
@@ -317,7 +376,6 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
     scale_ *= std::exp(step(np - 1));
     v_ += step.tail(m);
   };
-  const double lambda = solver.lambda;
   converged = false;
   double best = std::numeric_limits<double>::infinity();
   State saved{rotation_, translation_, scale_, v_};
@@ -325,7 +383,7 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
   int halvings = 0;
   for (int iteration = 0; iteration < kFitMaxIterations; ++iteration) {
     PoseModel(solver, y);
-    double objective = lambda * scale_ * scale_ * v_.squaredNorm();
+    double objective = scale_ * scale_ * v_.dot(solver.precision * v_);
     for (size_t k = 0; k < solver.points.size(); ++k) {
       const auto i = static_cast<size_t>(solver.points[k]);
       const Eigen::Vector3d pred = scale_ * (rotation_ * (y[i] - center_)) + center_ + translation_;
@@ -368,7 +426,7 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
           std::fabs(std::log(scale_ / image_jacobian_->scale)) > kRefactorScale)
         FactorImageJacobian(solver, subset, y);
       const ImageJacobian& f = *image_jacobian_;
-      step = f.ldlt.solve(f.j.transpose() * r - (lambda * scale_ * scale_) * f.fap_selector * v_);
+      step = f.ldlt.solve(f.j.transpose() * r - (scale_ * scale_) * f.fap_selector * (solver.precision * v_));
     }
     if (!step.allFinite()) break;
     apply(step);
@@ -379,7 +437,7 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
     if (moved < kFitTolerance * model_es_ * 1024) {
       converged = true;
       PoseModel(solver, y);  // the objective of the state after this last, small step
-      double after = lambda * scale_ * scale_ * v_.squaredNorm();
+      double after = scale_ * scale_ * v_.dot(solver.precision * v_);
       for (int i : solver.points) {
         const auto k = static_cast<size_t>(i);
         Eigen::Vector3d e = obs[k] - (scale_ * (rotation_ * (y[k] - center_)) + center_ + translation_);
@@ -395,6 +453,100 @@ double ModelFit::Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& 
   scale_ = saved.scale;
   v_ = saved.v;
   return best;
+}
+
+namespace {
+
+// The last m rows and columns of (J^T J)^-1: the covariance, per unit noise variance, of an
+// unbiased estimate of those parameters. Where J^T J is singular (to the precision of doubles)
+// the pseudo-inverse, with rows and columns of infinities for the parameters the null space
+// reaches (the points do not determine them; the others they still do).
+Eigen::MatrixXd UnitCovariance(const Eigen::MatrixXd& j, int m) {
+  const Eigen::Index p = j.cols();
+  // Columns scaled to unit length first: the parameters' units differ by orders of magnitude
+  // (angles in 1e-5 rad, distances in FAP units), which would otherwise swamp the rank test.
+  Eigen::VectorXd norm = j.colwise().norm().transpose();
+  for (Eigen::Index c = 0; c < p; ++c) norm(c) = norm(c) > 0 ? 1 / norm(c) : 0.0;
+  const Eigen::MatrixXd scaled = j * norm.asDiagonal();
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(p, p);
+  h.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h.selfadjointView<Eigen::Lower>());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (eigen.info() != Eigen::Success) return Eigen::MatrixXd::Constant(m, m, kInf);
+  const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
+  const Eigen::MatrixXd vectors = eigen.eigenvectors().bottomRows(m);
+  Eigen::Index null = 0;
+  while (null < p && !(values(null) > 1e-12 * values(p - 1))) ++null;
+  const Eigen::Index rank = p - null;
+  const Eigen::VectorXd fap_norm = norm.tail(m);
+  Eigen::MatrixXd out = fap_norm.asDiagonal() * vectors.rightCols(rank) * values.tail(rank).cwiseInverse().asDiagonal() *
+                        vectors.rightCols(rank).transpose() * fap_norm.asDiagonal();
+  for (int c = 0; c < m; ++c)
+    if (fap_norm(c) == 0 || (null > 0 && vectors.row(c).head(null).squaredNorm() > 1e-9)) {
+      out.row(c).setConstant(kInf);
+      out.col(c).setConstant(kInf);
+    }
+  return out;
+}
+
+}  // namespace
+
+// Per unit noise variance (of the points in the face's frame for 3-D, of the observations for
+// 2-D): the covariance of an unbiased estimate of the FAP values (model units) at this pose.
+Eigen::MatrixXd ModelFit::CovarianceAtPose(Solver& solver, const std::vector<Eigen::Vector3d>& y) const {
+  const int m = static_cast<int>(faps_.size());
+  if (dims_ == 2) return UnitCovariance(ImageJacobianAtPose(solver, y), m);
+  if (!solver.unit_covariance) solver.unit_covariance = UnitCovariance(solver.j, m);
+  return *solver.unit_covariance;
+}
+
+std::array<double, kNumFaps> ModelFit::BoundOf(Solver& solver, const std::vector<Eigen::Vector3d>& y) {
+  const int m = static_cast<int>(faps_.size());
+  // The landmark noise in the model's frame; in 3-D the solver's Jacobian is in the face's frame,
+  // where the observations are divided by the head's scale.
+  const double sigma = bound_noise_ * to_model_.scale / (dims_ == 3 ? scale_ : 1.0);
+  const Eigen::VectorXd variance = CovarianceAtPose(solver, y).diagonal();
+  std::array<double, kNumFaps> out{};
+  for (int c = 0; c < m; ++c) {
+    const auto k = static_cast<size_t>(faps_[static_cast<size_t>(c)] - 1);
+    out[k] = sigma * std::sqrt(variance(c)) * std::fabs(to_subject_[k]);
+  }
+  return out;
+}
+
+void ModelFit::SampleSymmetry() {
+  pair_stddev_.clear();
+  pair_sum_sq_.assign(pairs_.size(), 0.0);
+  pair_noise_sum_.assign(pairs_.size(), 0.0);
+  pair_frames_.assign(pairs_.size(), 0);
+  sampling_ = true;
+  solvers_.clear();
+  image_jacobian_.reset();
+}
+
+std::vector<std::pair<int, double>> ModelFit::SymmetryScales() const {
+  std::vector<std::pair<int, double>> out;
+  for (size_t k = 0; k < pairs_.size() && k < pair_stddev_.size(); ++k)
+    out.push_back({faps_[static_cast<size_t>(pairs_[k][0])], pair_stddev_[k]});
+  return out;
+}
+
+void ModelFit::SetSymmetryFloor(double floor) {
+  sampling_ = false;
+  pair_stddev_.clear();
+  if (floor > 0) {
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      double spread = 0;
+      if (k < pair_frames_.size() && pair_frames_[k] > 0) {
+        // The mean square of the estimated difference, less what the noise explains.
+        const auto n = static_cast<double>(pair_frames_[k]);
+        spread = std::sqrt(std::max(0.0, pair_sum_sq_[k] / n - noise_ * noise_ * pair_noise_sum_[k] / n));
+      }
+      pair_stddev_.push_back(std::max(floor, spread));
+    }
+  }
+  solvers_.clear();
+  image_jacobian_.reset();
 }
 
 void ModelFit::SetNoise(double noise) {
@@ -421,7 +573,7 @@ FitFrame ModelFit::Fit(const FeaturePointSet& frame) {
     out.converged = false;
     return out;
   }
-  const Solver& solver = SolverFor(subset);
+  Solver& solver = SolverFor(subset);
   auto healthy = [&] { return v_.allFinite() && rotation_.allFinite() && scale_ > 0 && std::isfinite(scale_); };
   // From the previous frame's solution when there is one; from a rigid alignment when there is
   // none, or when the warm start ends far worse than frames usually do (a local minimum after a
@@ -479,6 +631,20 @@ FitFrame ModelFit::Fit(const FeaturePointSet& frame) {
   for (int c = 0; c < m; ++c) {
     const int fap = faps_[static_cast<size_t>(c)];
     out.values[static_cast<size_t>(fap - 1)] = v_(c) * to_subject_[static_cast<size_t>(fap - 1)];
+  }
+  if (bound_noise_ > 0) out.bound = BoundOf(solver, y);
+  if (sampling_ && !pairs_.empty() && converged) {
+    // Per unit noise variance in the face's frame (2-D: the observations' noise is the face
+    // frame's times the head's scale).
+    const Eigen::MatrixXd covariance = CovarianceAtPose(solver, y) * (d == 2 ? scale_ * scale_ : 1.0);
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      const auto [l, r] = pairs_[k];
+      const double noise = covariance(l, l) + covariance(r, r) - 2 * covariance(l, r);
+      if (!std::isfinite(noise)) continue;  // the points do not determine the pair
+      pair_sum_sq_[k] += std::pow(v_(l) - v_(r), 2);
+      pair_noise_sum_[k] += noise;
+      ++pair_frames_[k];
+    }
   }
   // Head rotation in the subject's face frame: undo the neutral's alignment onto the model.
   const Eigen::Matrix3d r0 = to_model_.rotation;

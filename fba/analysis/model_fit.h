@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fba/analysis/geometry.h"
@@ -44,6 +45,11 @@ struct FitFrame {
   std::array<double, kNumFaps> values{};  // subject FAP values at [n - 1], head 48-50 included
   double residual = 0;                    // RMS point distance, ES units of the model
   double noise_variance = -1;             // residual variance per coordinate (model units^2), -1 if unknown
+  // With SetBoundNoise(sigma > 0): per estimated FAP the Cramer-Rao lower bound of the standard
+  // deviation of any unbiased estimate from these points at that landmark noise, head pose
+  // included as nuisance and no prior (sigma sqrt(diag (J^T J)^-1) at the fitted pose; subject
+  // FAP units, infinite where the points do not determine the FAP). 0 otherwise.
+  std::array<double, kNumFaps> bound{};
   bool converged = true;
 };
 
@@ -60,6 +66,17 @@ class ModelFit {
   void Restart() { have_previous_ = false; }
   // The landmark noise (standard deviation per coordinate, model units) the ridge assumes.
   void SetNoise(double noise);
+  // The landmark noise (per coordinate, in the units of the points given to Fit) at which Fit
+  // reports FitFrame::bound; 0 (the default) leaves it out.
+  void SetBoundNoise(double noise) { bound_noise_ = noise; }
+  // The prior on left-right differences (analyze.h kDefaultSymmetryStddev), measured on the
+  // track like the noise: SampleSymmetry() before the frames of the first pass (fitted without
+  // it), then after SetNoise, SetSymmetryFloor(floor) sets each pair's scale to the RMS
+  // difference of the sample less what the noise explains, and never below floor; floor 0: none.
+  void SampleSymmetry();
+  void SetSymmetryFloor(double floor);
+  // Per pair (left FAP): the scale set by SetSymmetryFloor, in the model's FAP units.
+  std::vector<std::pair<int, double>> SymmetryScales() const;
 
   ModelFit(ModelFit&&) noexcept;
   ModelFit& operator=(ModelFit&&) noexcept;
@@ -70,8 +87,11 @@ class ModelFit {
   ModelFit() = default;
   using Subset = std::array<uint64_t, 2>;  // bit i: points_[i] is present (MPEG-4 has 84 points)
   struct ImageJacobian;
-  const Solver& SolverFor(const Subset& subset);
+  Solver& SolverFor(const Subset& subset);
   void FactorImageJacobian(const Solver& solver, const Subset& subset, const std::vector<Eigen::Vector3d>& y);
+  std::array<double, kNumFaps> BoundOf(Solver& solver, const std::vector<Eigen::Vector3d>& y);
+  Eigen::MatrixXd CovarianceAtPose(Solver& solver, const std::vector<Eigen::Vector3d>& y) const;
+  Eigen::MatrixXd ImageJacobianAtPose(const Solver& solver, const std::vector<Eigen::Vector3d>& y) const;
   void PoseModel(const Solver& solver, std::vector<Eigen::Vector3d>& y);
   void ColdStart(const std::vector<Eigen::Vector3d>& obs, const Solver& solver);
   double Iterate(const std::vector<Eigen::Vector3d>& obs, const Solver& solver, const Subset& subset, bool& converged);
@@ -92,6 +112,13 @@ class ModelFit {
   double radius_ = 0;                          // farthest neutral point from center_
   double model_es_ = 1;
   double noise_ = 0;
+  double bound_noise_ = 0;
+  // The coupling prior: per pair (left/right, inner/outer lip) its scale (empty: none) and the
+  // first pass's sums.
+  std::vector<double> pair_stddev_, pair_sum_sq_, pair_noise_sum_;
+  std::vector<int64_t> pair_frames_;
+  bool sampling_ = false;
+  std::vector<std::array<int, 2>> pairs_;      // coupled FAP column pairs (both estimated)
   std::map<Subset, std::unique_ptr<Solver>> solvers_;
   std::unique_ptr<ImageJacobian> image_jacobian_;  // 2-D: the factorised Jacobian of a recent pose
   // Warm start.
@@ -106,6 +133,12 @@ class ModelFit {
 
 // The low-level FAPs the fit observes with these points (its FAP's own feature point tracked,
 // the rig moving a tracked point observably in the input's dimensions), plus head rotation.
+// The right-side partner of a left-side FAP (stretch_l_cornerlip -> stretch_r_cornerlip, 8 -> 9),
+// from the FAP table's names; nullopt for FAPs that are not the left one of a pair.
+std::optional<int> RightPartner(int fap);
+// The outer-lip partner of an inner-lip FAP (lower_t_midlip -> lower_t_midlip_o, 4 -> 51).
+std::optional<int> OuterPartner(int fap);
+
 FapMask FitEstimable(const render::FaceModel& model, const std::vector<FeaturePointId>& tracked, int dims);
 
 }  // namespace fba::analysis::detail

@@ -82,6 +82,10 @@ TEST(AnalysisBenchData, TheSvgIsDrawnFromTheCommittedCsv) {
   EXPECT_EQ(AccuracySvg(csv), Slurp(Data("analysis_bench.svg"))) << kRegenerate;
 }
 
+// The Table 2 FAPs whose Cramer-Rao bound at 1 px exceeds std / 4: all but these (README).
+const std::set<int> kBoundBelowTarget3d = {3, 31, 32};  // and model-2d
+const std::set<int> kBoundBelowTarget68pt2d = {32};
+
 struct Key {
   std::string method, points, dims, noise, rotation;
   int fap;
@@ -101,8 +105,8 @@ TEST(AnalysisBenchData, TheFullRunShowsWhatTheReadmeSays) {
   const auto table = fba::testing::ParseCsv(Slurp(Data("analysis_bench.csv")));
   ASSERT_TRUE(table.has_value()) << kRegenerate;
   const auto rows = ByKey(*table);
-  int fit_exact = 0, fit_better = 0, fit_worse = 0;
-  std::set<int> worse;
+  int fit_exact = 0, fit_better = 0;
+  std::set<std::pair<std::string, int>> worse, bound_above_target;
   for (const auto& [key, row] : rows) {
     const std::string& target = row.at("target");
     if (!target.empty()) {
@@ -112,23 +116,30 @@ TEST(AnalysisBenchData, TheFullRunShowsWhatTheReadmeSays) {
       EXPECT_EQ(row.at("meets"), "1") << "fit not exact on " << row.at("name") << " (" << key.points << ")";
       ++fit_exact;
     }
-    // 1 px, 20 degrees, 3-D: the fit against Table 2 on the Table 2 FAPs.
-    if (key.method == "fit" && key.dims == "3" && key.noise == "1.000" && key.rotation == "20.000" && IsTable2Fap(key.fap)) {
+    // 1 px, 20 degrees, 3-D and 2-D: the fit against Table 2 on the Table 2 FAPs, and the
+    // Cramer-Rao bound against the target.
+    if (key.method == "fit" && key.noise == "1.000" && key.rotation == "20.000" && IsTable2Fap(key.fap)) {
       Key t2 = key;
       t2.method = "table2";
+      const std::string input = key.points + "-" + key.dims + "d";
+      if (!rows.contains(t2)) continue;  // Table 2 does not estimate head-dependent FAPs in 2-D
       const double fit = std::stod(row.at("rms")), other = std::stod(rows.at(t2).at("rms"));
-      if (fit <= other) {
-        ++fit_better;
-      } else {
-        ++fit_worse;
-        worse.insert(key.fap);
-      }
+      if (fit <= other) ++fit_better;
+      else worse.insert({input, key.fap});
+      if (row.at("crb") == "inf" || std::stod(row.at("crb")) > std::stod(target)) bound_above_target.insert({input, key.fap});
     }
   }
   EXPECT_EQ(fit_exact, 64 + 42);  // every FAP the fit estimates, model points and 68 points
-  // The fit loses only on the four stretch FAPs, which Table 2 pools into one distance.
-  EXPECT_EQ(worse, (std::set<int>{6, 7, 53, 54}));
-  EXPECT_EQ(fit_better, 2 * 19 - 8);
+  // No worse than Table 2 on any Table 2 FAP, in 3-D and in 2-D, with all points and with 68.
+  for (const auto& [input, fap] : worse) ADD_FAILURE() << "fit worse than table2 on FAP " << fap << " (" << input << ")";
+  EXPECT_EQ(fit_better, 4 * 19);
+  // Where no unbiased estimate from these points can meet std / 4 (README "What it measures").
+  std::set<std::pair<std::string, int>> expected;
+  for (const std::string input : {"model-3d", "68pt-3d", "model-2d", "68pt-2d"})
+    for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+      if (IsTable2Fap(fap) && !(input == "68pt-2d" ? kBoundBelowTarget68pt2d : kBoundBelowTarget3d).contains(fap))
+        expected.insert({input, fap});
+  EXPECT_EQ(bound_above_target, expected);
 }
 
 TEST(AnalysisBenchData, CorpusMatchesAFreshRun) {

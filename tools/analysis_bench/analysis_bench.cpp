@@ -3,6 +3,7 @@
 // real tracker output, and its speed. Deterministic except for the timings, which are printed
 // and written only with --speed. The committed results are tools/data/analysis_bench.csv (.svg)
 // and tools/data/analysis_corpus.csv; tests/analysis compares them with a fresh run.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,7 +25,7 @@ namespace bench = fba::bench;
 
 struct Args {
   std::string csv, plot, corpus, corpus_csv, speed_csv, check_csv;
-  bool speed = false, quick = false;
+  bool speed = false, quick = false, calibrate = false;
   int speed_frames = 20000;
 };
 
@@ -32,7 +33,8 @@ struct Args {
   std::fprintf(stderr,
                "fba-analysis-bench: %s\n"
                "usage: fba-analysis-bench [--csv FILE] [--plot FILE.svg] [--corpus DIR --corpus-csv FILE]\n"
-               "                          [--speed [--speed-frames N] [--speed-csv FILE]] [--check-csv FILE] [--quick]\n",
+               "                          [--speed [--speed-frames N] [--speed-csv FILE]] [--check-csv FILE] [--quick]\n"
+               "       fba-analysis-bench --calibrate   (the fit's symmetry prior, on the calibration cases)\n",
                why);
   std::exit(2);
 }
@@ -53,6 +55,7 @@ Args Parse(int argc, char** argv) {
     else if (arg == "--speed-frames") a.speed_frames = std::atoi(value().c_str());
     else if (arg == "--speed-csv") a.speed_csv = value();
     else if (arg == "--quick") a.quick = true;
+    else if (arg == "--calibrate") a.calibrate = true;
     else if (arg == "--check-csv") a.check_csv = value();
     else Usage(("unknown argument " + arg).c_str());
   }
@@ -138,11 +141,52 @@ std::string MeasureSpeed(const fba::render::FaceModel& model, int frames) {
   return csv;
 }
 
+// The scale of the fit's prior on left-right differences, from cases the benchmark does not
+// evaluate: the synthesis' RMS left-right difference, and the closed loop at 1 px with +-20
+// degrees of head rotation for scales around it (mean RMS / smallest Table 3 std over the
+// Table 2 FAPs, and the worst ratio of fit to table2 over them).
+void Calibrate(const fba::render::FaceModel& model) {
+  const std::vector<bench::LoopCase> cases = bench::CalibrationCases();
+  const bench::SymmetrySpread spread = OrDie(bench::MeasureSymmetrySpread(cases));
+  std::printf("calibration: %zu cases; RMS left-right difference of the synthesis, pooled over the pairs it moves: %.2f\n",
+              cases.size(), spread.pooled);
+  for (const auto& [left, rms] : spread.per_pair)
+    std::printf("  %2d/%2d %-22s %8.2f\n", left, left + 1, std::string(fba::Fap(left).name).c_str(), rms);
+  std::vector<bench::LoopCondition> conditions;
+  for (const char* points : {"model", "68pt"})
+    for (int dims : {3, 2}) conditions.push_back({points, dims, 1.0, 20});
+  std::printf("%8s %-9s %10s %12s\n", "floor", "input", "fit mean", "worst fit/table2");
+  for (double scale : {0.0, 4.0, 7.7, 16.0, 32.0}) {
+    const auto results = OrDie(bench::RunClosedLoop(cases, conditions, model, scale));
+    for (size_t i = 0; i + 1 < results.size(); i += 2) {
+      const bench::LoopResult& fit = results[i];
+      const bench::LoopResult& table2 = results[i + 1];
+      double sum = 0, worst = 0;
+      int n = 0, worst_fap = 0;
+      for (int fap = fba::kFirstLowLevelFap; fap <= fba::kNumFaps; ++fap) {
+        const auto s = bench::Table3Stddev(fap);
+        if (!s || !bench::IsTable2Fap(fap) || !fit.estimated.test(static_cast<size_t>(fap - 1))) continue;
+        const double rms = fit.per_fap[static_cast<size_t>(fap - 1)].rms();
+        sum += rms / s->min;
+        ++n;
+        const double ratio = rms / table2.per_fap[static_cast<size_t>(fap - 1)].rms();
+        if (table2.estimated.test(static_cast<size_t>(fap - 1)) && ratio > worst) worst = ratio, worst_fap = fap;
+      }
+      std::printf("%8.1f %-9s %10.3f %12.3f (FAP %d)\n", scale, fit.condition.Name().c_str(), n ? sum / n : 0.0, worst,
+                  worst_fap);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Args args = Parse(argc, argv);
   const fba::render::FaceModel model = fba::render::DefaultFace();
+  if (args.calibrate) {
+    Calibrate(model);
+    return 0;
+  }
   std::vector<bench::LoopCase> cases = bench::DefaultCases();
   if (args.quick) cases = bench::CheckCases();
   const auto results = OrDie(bench::RunClosedLoop(cases, bench::DefaultConditions(), model));

@@ -9,6 +9,7 @@
 
 #include "fba/analysis/ibug68.h"
 #include "fba/analysis/landmark_csv.h"
+#include "fba/analysis/model_fit.h"
 #include "fba/analysis/table2.h"
 #include "fba/render/deform.h"
 #include "fba/render/renderer.h"
@@ -147,6 +148,45 @@ std::vector<LoopCase> DefaultCases() {
   return out;
 }
 
+std::vector<LoopCase> CalibrationCases() {
+  std::vector<LoopCase> out;
+  for (LoopCase c : DefaultCases()) {
+    c.seed = c.seed == 1 ? 5 : 7;
+    out.push_back(c);
+  }
+  return out;
+}
+
+Result<SymmetrySpread> MeasureSymmetrySpread(const std::vector<LoopCase>& cases) {
+  std::map<int, std::pair<double, int64_t>> sums;  // left FAP -> (sum of squares, frames)
+  for (const LoopCase& c : cases) {
+    FBA_ASSIGN_OR_RETURN(const FapTrack truth, SynthesizeCase(c, 0));
+    for (int left = kFirstLowLevelFap; left < kNumFaps; ++left) {
+      const auto right = an::detail::RightPartner(left);
+      if (!right) continue;
+      bool moves = false;
+      for (const FapFrame& f : truth.frames) moves = moves || f.value(left) != 0 || f.value(*right) != 0;
+      if (!moves) continue;
+      auto& [sum, frames] = sums[left];
+      for (const FapFrame& f : truth.frames) {
+        const double d = static_cast<double>(f.value(left)) - f.value(*right);
+        sum += d * d;
+        ++frames;
+      }
+    }
+  }
+  SymmetrySpread out;
+  double sum = 0;
+  int64_t frames = 0;
+  for (const auto& [left, cell] : sums) {
+    out.per_pair.push_back({left, std::sqrt(cell.first / static_cast<double>(cell.second))});
+    sum += cell.first;
+    frames += cell.second;
+  }
+  out.pooled = frames ? std::sqrt(sum / static_cast<double>(frames)) : 0.0;
+  return out;
+}
+
 std::vector<LoopCase> CheckCases() { return {{"surprise", 1.0, 3, true}, {"hopeful", 0.75, 1, false}}; }
 
 std::vector<LoopCondition> CheckConditions() {
@@ -248,6 +288,9 @@ bool IsNonLinearFap(int fap) {
 }
 
 double FapError::rms() const { return frames > 0 ? std::sqrt(sum_sq / static_cast<double>(frames)) : 0.0; }
+double FapError::bound_rms() const {
+  return bound_frames > 0 ? std::sqrt(bound_sum_sq / static_cast<double>(bound_frames)) : 0.0;
+}
 
 std::optional<double> TargetOf(const LoopResult& r, int fap) {
   const LoopCondition& c = r.condition;
@@ -265,7 +308,7 @@ std::optional<double> TargetOf(const LoopResult& r, int fap) {
 
 Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases,
                                               const std::vector<LoopCondition>& conditions,
-                                              const render::FaceModel& model) {
+                                              const render::FaceModel& model, double symmetry_stddev) {
   render::RenderOptions render_options;
   render_options.width = render_options.height = kRenderSize;
   FBA_ASSIGN_OR_RETURN(const render::Renderer camera, render::Renderer::Create(model, render_options));
@@ -295,6 +338,8 @@ Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases
         options.method = r.method;
         options.neutral_frame = 0;
         options.model = &model;
+        options.symmetry_stddev = symmetry_stddev;
+        if (r.method == an::Method::kFit) options.bound_noise = r.condition.dims == 3 ? r.condition.noise_px / ppu : r.condition.noise_px;
         auto result = an::AnalyzeTrack(points, options);
         if (!result.ok())
           return Status(result.status().code(), lc.emotion + " / " + r.condition.Name() + ": " + result.status().message());
@@ -311,6 +356,11 @@ Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases
             s.sum_sq += e * e;
             s.max_abs = std::max(s.max_abs, std::fabs(e));
             s.truth_max = std::max(s.truth_max, std::fabs(t));
+            if (!result->bounds.empty() && result->frames[i].valid) {
+              const double b = result->bounds[i][static_cast<size_t>(fap - 1)];
+              ++s.bound_frames;
+              s.bound_sum_sq += b * b;
+            }
           }
         }
       }
@@ -320,7 +370,7 @@ Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases
 
 std::string AccuracyCsv(const std::vector<LoopResult>& results) {
   std::string out = "method,points,dims,noise_px,rotation_deg,fap,name,unit,frames,rms,max,truth_max,std_min,std_max,"
-                    "target,meets\n";
+                    "target,meets,crb\n";
   for (const LoopResult& r : results)
     for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
       if (!r.estimated.test(static_cast<size_t>(fap - 1))) continue;
@@ -333,7 +383,8 @@ std::string AccuracyCsv(const std::vector<LoopResult>& results) {
           << Fap(fap).name << ',' << FapUnitName(Fap(fap).unit) << ',' << e.frames << ',' << Fixed(e.rms()) << ','
           << Fixed(e.max_abs) << ',' << Fixed(e.truth_max) << ',' << (stddev ? Fixed(stddev->min) : "") << ','
           << (stddev ? Fixed(stddev->max) : "") << ',' << (target ? Fixed(*target) : "") << ','
-          << (target ? (e.rms() <= *target ? "1" : "0") : "") << '\n';
+          << (target ? (e.rms() <= *target ? "1" : "0") : "") << ','
+          << (e.bound_frames == 0 ? "" : std::isfinite(e.bound_rms()) ? Fixed(e.bound_rms()) : "inf") << '\n';
       out += row.str();
     }
   return out;

@@ -45,6 +45,17 @@ std::vector<LoopCase> DefaultCases();
 // A small subset that tests recompute in well under a second: an archetype with blinks and a
 // wheel blend, without the 0.5 and 2 px noise levels. Committed beside the full results.
 std::vector<LoopCase> CheckCases();
+// The calibration set of the fit's symmetry prior (model_fit.h kFitSymmetryStddev): the
+// default cases' emotions and activations at seeds 5 and 7 (7 with blinks), none of which the
+// benchmark evaluates.
+std::vector<LoopCase> CalibrationCases();
+// The RMS left-right difference (model_fit.h RightPartner pairs) of the synthesised tracks, over
+// every frame and every pair the track moves, pooled (first) and per pair (FAP of the left one).
+struct SymmetrySpread {
+  double pooled = 0;
+  std::vector<std::pair<int, double>> per_pair;
+};
+Result<SymmetrySpread> MeasureSymmetrySpread(const std::vector<LoopCase>& cases);
 std::vector<LoopCondition> CheckConditions();
 // Every combination of points {model, 68pt}, dims {3, 2}, noise {0, 0.5, 1, 2} px and rotation
 // {0, 20} degrees.
@@ -78,7 +89,12 @@ bool IsNonLinearFap(int fap);
 struct FapError {
   int64_t frames = 0;
   double sum_sq = 0, max_abs = 0, truth_max = 0;
+  // The fit's Cramer-Rao bound (AnalysisOptions::bound_noise at the condition's noise), summed
+  // in squares over the frames that have it.
+  int64_t bound_frames = 0;
+  double bound_sum_sq = 0;
   double rms() const;
+  double bound_rms() const;  // the RMS error no unbiased estimate from these points goes below
 };
 
 struct LoopResult {
@@ -96,12 +112,15 @@ struct LoopResult {
 std::optional<double> TargetOf(const LoopResult& r, int fap);
 
 // Runs every case under every condition with both methods.
+// `symmetry_stddev`: the fit's prior on left-right differences (AnalysisOptions).
 Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases,
                                               const std::vector<LoopCondition>& conditions,
-                                              const render::FaceModel& model);
+                                              const render::FaceModel& model,
+                                              double symmetry_stddev = analysis::kDefaultSymmetryStddev);
 
-// method,points,dims,noise_px,rotation_deg,fap,name,unit,frames,rms,max,truth_max,std_min,std_max,target,meets
-// Numbers with 3 decimals; one row per estimated FAP.
+// method,points,dims,noise_px,rotation_deg,fap,name,unit,frames,rms,max,truth_max,std_min,std_max,target,meets,crb
+// Numbers with 3 decimals; one row per estimated FAP. crb: FapError::bound_rms() for the fit
+// with noise ("inf" where the points do not determine the FAP), empty otherwise.
 std::string AccuracyCsv(const std::vector<LoopResult>& results);
 
 // Two panels: RMS error over the Table 2 FAPs (relative to their smallest Table 3 std) against
