@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "fba/fap_table.h"
+#include "synthesis/synthesize.h"
 #include "synthesis/text_lines.h"
 
 namespace fba::synthesis {
@@ -272,6 +273,48 @@ Status ProfileSet::LoadText(std::string_view text, std::string_view source_name)
     if (entry.make_primary) primary_[static_cast<size_t>(profiles_[index].archetype)] = index;
   }
   return Status::Ok();
+}
+
+std::optional<StddevSpan> Table3StddevSpan(int fap) {
+  std::optional<StddevSpan> out;
+  for (int archetype = 1; archetype <= kNumArchetypes; ++archetype) {
+    const Table3Cell cell = Table3CellFor(archetype, fap);
+    if (cell.kind != CellKind::kMeasured) continue;
+    const double s = FeatureToFapStatistic(fap, cell.mean, cell.stddev).stddev;
+    if (!out) out = StddevSpan{s, s};
+    out->min = std::min(out->min, s);
+    out->max = std::max(out->max, s);
+  }
+  return out;
+}
+
+std::optional<FapRange> ProfileFapRange(int fap) {
+  // Computed once: every built-in profile under both readings of F5.
+  static const std::array<std::optional<FapRange>, kNumFaps + 1> ranges = [] {
+    std::array<std::optional<FapRange>, kNumFaps + 1> out{};
+    for (int n = kFirstLowLevelFap; n <= kNumFaps; ++n) {
+      const auto stddev = Table3StddevSpan(n);
+      if (!stddev) continue;
+      const double b = 3 * stddev->max;
+      FapRange r{n, -b, b};
+      if (n == 19 || n == 20) r.high = std::max(r.high, static_cast<double>(kBlinkClosedValue));
+      out[static_cast<size_t>(n)] = r;
+    }
+    for (LowerLipReading reading : {LowerLipReading::kAsPrinted, LowerLipReading::kPhysical}) {
+      const ProfileSet profiles(reading);
+      for (const Profile& profile : profiles.all()) {
+        for (const FapRange& p : profile.ranges) {
+          auto& r = out[static_cast<size_t>(p.fap)];
+          if (!r) continue;
+          r->low = std::min(r->low, p.low);
+          r->high = std::max(r->high, p.high);
+        }
+      }
+    }
+    return out;
+  }();
+  if (fap < kFirstLowLevelFap || fap > kNumFaps) return std::nullopt;
+  return ranges[static_cast<size_t>(fap)];
 }
 
 }  // namespace fba::synthesis

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,24 @@ enum class LowerLipReading { kAsPrinted, kPhysical };
 // under LowerLipReading::kPhysical).
 FapStatistic FeatureToFapStatistic(int fap, double feature_mean, double feature_stddev,
                                    LowerLipReading lower_lip = LowerLipReading::kAsPrinted);
+
+// Table 3's standard deviations of a FAP in the FAP's own units and sign (FeatureToFapStatistic):
+// the smallest and the largest over the archetypes with numbers; nullopt where Table 3 has none.
+struct StddevSpan {
+  double min = 0;
+  double max = 0;
+};
+std::optional<StddevSpan> Table3StddevSpan(int fap);
+
+// The values the synthesis profiles allow a FAP: what `fba analyze` limits its estimates to by
+// default (issue 15), and what the analysis benchmark judges real tracker output by. For a FAP
+// with Table 3 numbers: +-3 x its largest Table 3 std, widened to every built-in profile's range
+// at the profile's own activation (the six defaults under either reading of F5, and the published
+// ones): the default surprise opens the jaw to 1201 MNS and raises the lower lip to 746 where
+// 3 std are 948 and 609, joy lowers the upper lip to -381 (3 std: 330) and stretches the corners
+// to 332 MW (294). The top lids reach a closed blink (kBlinkClosedValue). nullopt for FAPs
+// without Table 3 numbers (head pose, tongue, ...): the profiles say nothing about them.
+std::optional<FapRange> ProfileFapRange(int fap);
 
 // Eqs. (1)/(2): [m - s, m + s] for a bidirectional FAP; [0, m + s] (m > 0) or [m - s, 0]
 // (m < 0) for a unidirectional one (fba::Fap(n).bidirectional).

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <exception>
 
+#include "fba/fap_table.h"
 #include "tools/commands.h"
+#include "tools/profile_limits.h"
 
 namespace fba::cli {
 namespace {
@@ -48,6 +51,8 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps) {
                   "fit: least scale of the prior on left-right FAP differences, FAP units (default 7.7; 0 = none)")
       ->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--model", args.model, "face model of the fit: 'default' or a Candide-3 .wfm file");
+  cmd->add_flag("--no-clamp", args.no_clamp,
+                "keep estimates beyond the ranges the synthesis profiles allow (default: limit them, with a warning)");
 }
 
 an::LandmarkReadOptions LandmarkOptionsOf(const AnalysisArgs& args) {
@@ -64,6 +69,7 @@ AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& ar
   options.fps = args.fps;
   options.smooth_seconds = args.smooth;
   options.symmetry_stddev = args.symmetry;
+  if (!args.no_clamp) options.fap_limits = ProfileFapLimits();
   options.model = &out.model;
   ParseNeutral(args.neutral, options);
   out.points = ValueOrThrow(an::ReadLandmarkFile(path, LandmarkOptionsOf(args)));
@@ -74,7 +80,38 @@ AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& ar
     options.neutral_track = &*neutral_points;
   }
   out.result = ValueOrThrow(an::AnalyzeTrack(out.points, options));
+  if (auto warning = LimitWarning(out.points.source, out.result, options.fap_limits))
+    out.result.warnings.push_back(std::move(*warning));
   return out;
+}
+
+std::optional<std::string> LimitWarning(const std::string& file, const an::AnalysisResult& result,
+                                        const an::FapLimits& limits) {
+  int64_t total = 0;
+  std::string faps;
+  for (int fap = 1; fap <= kNumFaps; ++fap) {
+    const an::LimitedFap& l = result.limited[static_cast<size_t>(fap - 1)];
+    const auto& limit = limits[static_cast<size_t>(fap - 1)];
+    if (l.values == 0 || !limit) continue;
+    total += l.values;
+    std::string reach;
+    char text[96];
+    if (l.raw_min < limit->low) {
+      std::snprintf(text, sizeof text, "down to %.0f", l.raw_min);
+      reach = text;
+    }
+    if (l.raw_max > limit->high) {
+      std::snprintf(text, sizeof text, "%sup to %.0f", reach.empty() ? "" : " and ", l.raw_max);
+      reach += text;
+    }
+    std::snprintf(text, sizeof text, "; range [%g, %g]", limit->low, limit->high);
+    faps += (faps.empty() ? "" : ", ") + std::string("FAP ") + std::to_string(fap) + " " + std::string(Fap(fap).name) +
+            " " + std::to_string(l.values) + " (" + reach + text + ")";
+  }
+  if (total == 0) return std::nullopt;
+  return file + ": " + std::to_string(total) + " estimated value" + (total == 1 ? "" : "s") +
+         " beyond the ranges the synthesis profiles allow were limited to them: " + faps +
+         "; --no-clamp keeps the raw estimates";
 }
 
 bool IsLandmarkCsvPath(const std::string& path) {

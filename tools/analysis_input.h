@@ -20,9 +20,10 @@ struct AnalysisArgs {
   bool two_d = false;
   double fps = 0, smooth = 0;  // fps: the output's frame rate, 0 = from the input
   double symmetry = analysis::kDefaultSymmetryStddev;  // fit: least scale of the paired-FAP prior
+  bool no_clamp = false;  // keep estimates beyond the ranges the synthesis profiles allow
 };
 
-// --method, --format, --2d, --neutral, --neutral-file, --smooth, --symmetry, --model (and --fps when asked:
+// --method, --format, --2d, --neutral, --neutral-file, --smooth, --symmetry, --model, --no-clamp (and --fps when asked:
 // `fba recognize` keeps --fps for a headerless .fap).
 void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps);
 
@@ -35,8 +36,15 @@ struct AnalysedFile {
 };
 
 // Reads the landmark file and estimates its FAP track; throws CliError with the reader's or the
-// analysis' one-line message.
+// analysis' one-line message. Unless args.no_clamp, the estimates are limited to the ranges the
+// synthesis profiles allow (tools/profile_limits.h), with LimitWarning's line among the warnings.
 AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& args);
+
+// One line naming the file, how many values of which FAPs the limits changed, how far the raw
+// estimates went and the range they were limited to, and that --no-clamp keeps them; nullopt
+// when nothing was limited.
+std::optional<std::string> LimitWarning(const std::string& file, const analysis::AnalysisResult& result,
+                                        const analysis::FapLimits& limits);
 
 // True when a path names a landmark CSV (by its extension .csv, any case): the inputs `fba
 // recognize` hands to the analysis first.

@@ -25,6 +25,7 @@
 #include "tools/bench_core.h"
 #include "tools/commands.h"
 #include "tools/demo.h"
+#include "tools/profile_limits.h"
 #include "tools/recognition_report.h"
 
 namespace fba::cli {
@@ -59,7 +60,9 @@ Measured SynthesisedAndMeasured() {
   analysis::AnalysisOptions options;
   options.neutral_frame = 0;
   options.model = &model;
+  options.fap_limits = ProfileFapLimits();  // as fba analyze does by default
   analysis::AnalysisResult result = ValueOrThrow(analysis::AnalyzeTrack(points, options));
+  if (auto warning = LimitWarning(points.source, result, options.fap_limits)) result.warnings.push_back(std::move(*warning));
   char line[200];
   std::snprintf(line, sizeof line,
                 "the built-in mixed timeline (seed %llu), its feature points posed on the default face with %.1f px "

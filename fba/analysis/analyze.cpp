@@ -262,11 +262,30 @@ void Smooth(std::vector<std::array<double, kNumFaps>>& values, const std::vector
   }
 }
 
-int32_t RoundValue(double v) {
+int32_t RoundValue(double v, const std::optional<FapLimit>& limit) {
   if (!std::isfinite(v)) return 0;  // never reached: estimates are checked before they are kept
-  const double r = std::round(v);
+  double r = std::round(v);
+  // A limited value rounds to the nearest integer inside its limit (a limit of +-105.3 writes 105).
+  if (limit && std::ceil(limit->low) <= std::floor(limit->high))
+    r = std::clamp(r, std::ceil(limit->low), std::floor(limit->high));
   return static_cast<int32_t>(std::clamp(r, static_cast<double>(std::numeric_limits<int32_t>::min()),
                                          static_cast<double>(std::numeric_limits<int32_t>::max())));
+}
+
+// Sets the estimates beyond their FAP's limit to it and counts them.
+void ApplyLimits(const FapLimits& limits, const FapMask& estimated, std::array<double, kNumFaps>& values,
+                 std::array<LimitedFap, kNumFaps>& limited) {
+  for (size_t k = 0; k < static_cast<size_t>(kNumFaps); ++k) {
+    const std::optional<FapLimit>& limit = limits[k];
+    if (!limit || !estimated.test(k)) continue;
+    double& v = values[k];
+    if (v >= limit->low && v <= limit->high) continue;
+    LimitedFap& l = limited[k];
+    l.raw_min = l.values == 0 ? v : std::min(l.raw_min, v);
+    l.raw_max = l.values == 0 ? v : std::max(l.raw_max, v);
+    ++l.values;
+    v = std::clamp(v, limit->low, limit->high);
+  }
 }
 
 }  // namespace
@@ -289,6 +308,10 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     return InvalidArgument("the noise of the bound must be a finite number >= 0");
   if (!(options.symmetry_stddev >= 0) || !std::isfinite(options.symmetry_stddev))
     return InvalidArgument("the scale of the symmetry prior must be a finite number >= 0 (0: none)");
+  for (int fap = 1; fap <= kNumFaps; ++fap)
+    if (const auto& limit = options.fap_limits[static_cast<size_t>(fap - 1)];
+        limit && !(std::isfinite(limit->low) && std::isfinite(limit->high) && limit->low <= limit->high))
+      return InvalidArgument("the limit of FAP " + std::to_string(fap) + " must be finite numbers low <= high");
   const render::FaceModel default_model = options.model ? render::FaceModel{} : render::DefaultFace();
   const render::FaceModel& model = options.model ? *options.model : default_model;
 
@@ -400,6 +423,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
           double& v = values[static_cast<size_t>(fap - 1)];
           v = std::max(v, 0.0);
         }
+        ApplyLimits(options.fap_limits, result.estimated, values, result.limited);
       }
     }
     held = values;
@@ -425,7 +449,8 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     out.frame_number = track.frames[i].frame_number;
     for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
       if (result.estimated.test(static_cast<size_t>(fap - 1)))
-        out.set(fap, RoundValue(result.values[i][static_cast<size_t>(fap - 1)]));
+        out.set(fap, RoundValue(result.values[i][static_cast<size_t>(fap - 1)],
+                                options.fap_limits[static_cast<size_t>(fap - 1)]));
     result.track.frames.push_back(out);
   }
   return result;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,20 @@ inline constexpr double kMaxStreamFps = 255.0 + 15.0 / 16.0;
 // benchmark does not evaluate (fba-analysis-bench --calibrate; README "Method").
 inline constexpr double kDefaultSymmetryStddev = 7.7;
 
+// A limit on one FAP's output values, FAP units, low <= high.
+struct FapLimit {
+  double low = 0;
+  double high = 0;
+};
+using FapLimits = std::array<std::optional<FapLimit>, kNumFaps>;  // [fap - 1]; nullopt = no limit
+
+// What the limits did to one FAP: how many frames' estimates lay beyond its limit (set to the
+// limit), and the raw estimates' extremes over those frames.
+struct LimitedFap {
+  int64_t values = 0;
+  double raw_min = 0, raw_max = 0;
+};
+
 struct AnalysisOptions {
   Method method = Method::kFit;
   // Neutral reference, in order of preference:
@@ -72,6 +87,12 @@ struct AnalysisOptions {
   // kFit: the least scale of the prior on left-right differences (kDefaultSymmetryStddev), FAP
   // units; 0 = no such prior (each side measured from its own points only).
   double symmetry_stddev = kDefaultSymmetryStddev;
+  // Limits on the output values, both methods: an estimate beyond its FAP's limit is set to it
+  // (the rounded track stays inside too) and counted in AnalysisResult::limited; smoothing comes
+  // after. None by default (the library reports what the points say); `fba analyze` fills them
+  // with the ranges the synthesis profiles allow (synthesis/profile.h ProfileFapRange) unless
+  // --no-clamp.
+  FapLimits fap_limits{};
   std::string track_name = "fba_analyze";
 };
 
@@ -94,6 +115,8 @@ struct AnalysisResult {
   FapTrack track;                    // rounded values, mask = estimated
   FapMask estimated;                 // the FAPs the method measured (head rotation included)
   std::vector<std::array<double, kNumFaps>> values;  // unrounded estimates per frame, [n - 1]
+                                                     // (after AnalysisOptions::fap_limits)
+  std::array<LimitedFap, kNumFaps> limited{};       // [n - 1]: what fap_limits changed
   std::vector<FrameEstimate> frames;
   // With AnalysisOptions::bound_noise > 0: per frame the bound of each estimated FAP, subject FAP
   // units [n - 1] (infinite where the points do not determine it; 0 on frames not fitted).

@@ -151,11 +151,18 @@ TEST(AnalysisBenchData, CorpusMatchesAFreshRun) {
   const auto fresh = fba::testing::ParseCsv(CorpusCsv(*rows));
   ASSERT_TRUE(fresh.has_value());
   ExpectSameTable(*committed, *fresh, "analysis_corpus.csv");
-  // OpenFace's 3-D and 2-D landmarks: every estimated FAP inside the synthesis profiles' ranges.
-  for (const CorpusRow& r : *rows)
+  // Every output inside the synthesis profiles' ranges, with the values the limit changed
+  // counted; OpenFace's 3-D and 2-D landmarks need no limit (README "Analysis").
+  int64_t limited = 0;
+  for (const CorpusRow& r : *rows) {
+    EXPECT_TRUE(r.within()) << r.file << " " << r.input << " " << r.method << " FAP " << r.fap;
+    EXPECT_EQ(r.limited > 0, !r.raw_within()) << r.file << " " << r.input << " " << r.method << " FAP " << r.fap;
+    limited += r.limited;
     if (r.file.rfind("openface/", 0) == 0) {
-      EXPECT_TRUE(r.within()) << r.file << " " << r.input << " " << r.method << " FAP " << r.fap;
+      EXPECT_TRUE(r.raw_within()) << r.file << " " << r.input << " " << r.method << " FAP " << r.fap;
     }
+  }
+  EXPECT_GT(limited, 0);  // the py-feat clips go beyond (README)
 }
 
 }  // namespace

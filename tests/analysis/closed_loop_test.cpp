@@ -10,6 +10,7 @@
 
 #include "analysis_test_util.h"
 #include "fba/analysis/analyze.h"
+#include "synthesis/profile.h"
 #include "tools/analysis_bench/closed_loop.h"
 
 namespace fba::bench {
@@ -97,7 +98,7 @@ TEST(ClosedLoop, Table2IsWithinTenPercentOfTable3WhereItsDistanceIsWhatTheFaceMo
     // FAPs deviate by the geometry of their distances or by their split rule (README
     // "Analysis", tools/data/analysis_bench.csv).
     for (int fap : {35, 36}) {
-      const auto stddev = Table3Stddev(fap);
+      const auto stddev = synthesis::Table3StddevSpan(fap);
       ASSERT_TRUE(stddev.has_value());
       EXPECT_LE(r.per_fap[static_cast<size_t>(fap - 1)].rms(), 0.1 * stddev->min) << Fap(fap).name;
     }

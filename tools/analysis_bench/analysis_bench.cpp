@@ -16,6 +16,7 @@
 #include "fba/analysis/landmark_csv.h"
 #include "fba/file_io.h"
 #include "fba/render/face_model.h"
+#include "synthesis/profile.h"
 #include "tools/analysis_bench/closed_loop.h"
 
 namespace {
@@ -91,7 +92,7 @@ void PrintSummary(const std::vector<bench::LoopResult>& results) {
         ++targets;
         met += r.per_fap[static_cast<size_t>(fap - 1)].rms() <= *t;
       }
-      const auto s = bench::Table3Stddev(fap);
+      const auto s = fba::synthesis::Table3StddevSpan(fap);
       if (!s || !bench::IsTable2Fap(fap)) continue;
       const double rel = r.per_fap[static_cast<size_t>(fap - 1)].rms() / s->min;
       sum += rel;
@@ -164,7 +165,7 @@ void Calibrate(const fba::render::FaceModel& model) {
       double sum = 0, worst = 0;
       int n = 0, worst_fap = 0;
       for (int fap = fba::kFirstLowLevelFap; fap <= fba::kNumFaps; ++fap) {
-        const auto s = bench::Table3Stddev(fap);
+        const auto s = fba::synthesis::Table3StddevSpan(fap);
         if (!s || !bench::IsTable2Fap(fap) || !fit.estimated.test(static_cast<size_t>(fap - 1))) continue;
         const double rms = fit.per_fap[static_cast<size_t>(fap - 1)].rms();
         sum += rms / s->min;
@@ -200,15 +201,17 @@ int main(int argc, char** argv) {
   }
   if (!args.corpus.empty()) {
     const auto rows = OrDie(bench::AnalyzeCorpus(args.corpus, model));
-    int outside = 0;
-    for (const bench::CorpusRow& r : rows)
-      if (!r.within()) {
-        ++outside;
-        std::printf("corpus: %s %s %s FAP %d (%s) range [%g, %g] outside [%g, %g]\n", r.file.c_str(), r.input.c_str(),
-                    r.method.c_str(), r.fap, std::string(fba::Fap(r.fap).name).c_str(), r.min, r.max, *r.bound_low,
-                    *r.bound_high);
-      }
-    std::printf("corpus: %zu rows, %d outside the plausible ranges\n", rows.size(), outside);
+    int outside = 0, raw_outside = 0;
+    for (const bench::CorpusRow& r : rows) {
+      if (!r.within()) ++outside;
+      if (r.raw_within()) continue;
+      ++raw_outside;
+      std::printf("corpus: %s %s %s FAP %d (%s) raw [%g, %g] beyond [%g, %g]: %lld values limited, output [%g, %g]\n",
+                  r.file.c_str(), r.input.c_str(), r.method.c_str(), r.fap, std::string(fba::Fap(r.fap).name).c_str(),
+                  r.raw_min, r.raw_max, *r.bound_low, *r.bound_high, static_cast<long long>(r.limited), r.min, r.max);
+    }
+    std::printf("corpus: %zu rows, raw estimates beyond the synthesis profiles' ranges on %d, output on %d\n",
+                rows.size(), raw_outside, outside);
     if (!args.corpus_csv.empty()) OrDie(fba::WriteFileAtomic(args.corpus_csv, bench::CorpusCsv(rows)));
   }
   if (args.speed) {

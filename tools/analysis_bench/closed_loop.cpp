@@ -18,6 +18,7 @@
 #include "synthesis/profile.h"
 #include "synthesis/synthesize.h"
 #include "synthesis/timeline.h"
+#include "tools/profile_limits.h"
 #include "tools/svg_plot.h"
 
 namespace fba::bench {
@@ -255,19 +256,6 @@ analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& mo
   return PointsOf(posed, condition, noise_seed, PixelsPerUnit(model, camera));
 }
 
-std::optional<StdRange> Table3Stddev(int fap) {
-  std::optional<StdRange> out;
-  for (int archetype = 1; archetype <= syn::kNumArchetypes; ++archetype) {
-    const syn::Table3Cell cell = syn::Table3CellFor(archetype, fap);
-    if (cell.kind != syn::CellKind::kMeasured) continue;
-    const double s = syn::FeatureToFapStatistic(fap, cell.mean, cell.stddev).stddev;
-    if (!out) out = StdRange{s, s};
-    out->min = std::min(out->min, s);
-    out->max = std::max(out->max, s);
-  }
-  return out;
-}
-
 bool IsTable2Fap(int fap) {
   for (const an::Table2Estimate& e : an::Table2Estimates())
     if (e.fap == fap) return true;
@@ -295,7 +283,7 @@ double FapError::bound_rms() const {
 std::optional<double> TargetOf(const LoopResult& r, int fap) {
   const LoopCondition& c = r.condition;
   const FapError& e = r.per_fap[static_cast<size_t>(fap - 1)];
-  const auto stddev = Table3Stddev(fap);
+  const auto stddev = syn::Table3StddevSpan(fap);
   if (c.noise_px == 0 && c.rotation_deg == 0) {
     if (r.method == an::Method::kFit) return IsNonLinearFap(fap) && e.truth_max > 0 ? std::max(2.0, 0.01 * e.truth_max) : 2.0;
     if (stddev && IsTable2Fap(fap)) return 0.1 * stddev->min;
@@ -375,7 +363,7 @@ std::string AccuracyCsv(const std::vector<LoopResult>& results) {
     for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
       if (!r.estimated.test(static_cast<size_t>(fap - 1))) continue;
       const FapError& e = r.per_fap[static_cast<size_t>(fap - 1)];
-      const auto stddev = Table3Stddev(fap);
+      const auto stddev = syn::Table3StddevSpan(fap);
       const auto target = TargetOf(r, fap);
       std::ostringstream row;
       row << an::MethodName(r.method) << ',' << r.condition.points << ',' << r.condition.dims << ','
@@ -489,17 +477,14 @@ std::string AccuracySvg(const std::string& csv) {
   return cli::RenderSvgPlot({left, right});
 }
 
-std::optional<std::array<double, 2>> PlausibleRange(int fap) {
-  const auto stddev = Table3Stddev(fap);
-  if (!stddev) return std::nullopt;
-  const double b = 3 * stddev->max;
-  const bool top_lid = fap == 19 || fap == 20;
-  return std::array<double, 2>{-b, top_lid ? std::max(b, static_cast<double>(syn::kBlinkClosedValue)) : b};
-}
-
 bool CorpusRow::within() const {
   if (!bound_low || !bound_high) return true;
   return min >= *bound_low && max <= *bound_high;
+}
+
+bool CorpusRow::raw_within() const {
+  if (!bound_low || !bound_high) return true;
+  return raw_min >= *bound_low && raw_max <= *bound_high;
 }
 
 Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, const render::FaceModel& model) {
@@ -513,6 +498,7 @@ Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, c
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) return InvalidArgument(landmarks_dir + ": no landmark CSV files under openface/ or py-feat/");
+  const an::FapLimits limits = cli::ProfileFapLimits();
   std::vector<CorpusRow> rows;
   for (const fs::path& path : files) {
     // Each file as it reads by default, and a 3-D file once more from its 2-D landmarks.
@@ -529,6 +515,8 @@ Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, c
         an::AnalysisOptions options;
         options.method = m;
         options.model = &model;
+        FBA_ASSIGN_OR_RETURN(const an::AnalysisResult raw, an::AnalyzeTrack(points, options));
+        options.fap_limits = limits;
         FBA_ASSIGN_OR_RETURN(const an::AnalysisResult result, an::AnalyzeTrack(points, options));
         for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
           if (!result.estimated.test(static_cast<size_t>(fap - 1))) continue;
@@ -537,14 +525,16 @@ Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, c
           row.input = std::to_string(points.dimensions) + "d";
           row.method = std::string(an::MethodName(m));
           row.fap = fap;
-          row.min = 1e300;
-          row.max = -1e300;
+          row.min = row.raw_min = 1e300;
+          row.max = row.raw_max = -1e300;
           double sum = 0, sum_sq = 0;
           for (size_t i = 0; i < result.frames.size(); ++i) {
             if (!result.frames[i].valid) continue;
-            const double v = result.track.frames[i].value(fap);
+            const double v = result.track.frames[i].value(fap), r = raw.track.frames[i].value(fap);
             row.min = std::min(row.min, v);
             row.max = std::max(row.max, v);
+            row.raw_min = std::min(row.raw_min, r);
+            row.raw_max = std::max(row.raw_max, r);
             sum += v;
             sum_sq += v * v;
             ++row.frames;
@@ -552,9 +542,10 @@ Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, c
           if (row.frames == 0) continue;
           row.mean = sum / static_cast<double>(row.frames);
           row.stddev = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(row.frames) - row.mean * row.mean));
-          if (const auto range = PlausibleRange(fap)) {
-            row.bound_low = (*range)[0];
-            row.bound_high = (*range)[1];
+          row.limited = result.limited[static_cast<size_t>(fap - 1)].values;
+          if (const auto& limit = limits[static_cast<size_t>(fap - 1)]) {
+            row.bound_low = limit->low;
+            row.bound_high = limit->high;
           }
           rows.push_back(row);
         }
@@ -565,11 +556,12 @@ Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, c
 }
 
 std::string CorpusCsv(const std::vector<CorpusRow>& rows) {
-  std::string out = "file,input,method,fap,name,frames,min,max,mean,std,bound_low,bound_high,within\n";
+  std::string out = "file,input,method,fap,name,frames,raw_min,raw_max,min,max,mean,std,limited,bound_low,bound_high,within\n";
   for (const CorpusRow& r : rows) {
     std::ostringstream row;
     row << r.file << ',' << r.input << ',' << r.method << ',' << r.fap << ',' << Fap(r.fap).name << ',' << r.frames
-        << ',' << Fixed(r.min) << ',' << Fixed(r.max) << ',' << Fixed(r.mean) << ',' << Fixed(r.stddev) << ','
+        << ',' << Fixed(r.raw_min) << ',' << Fixed(r.raw_max) << ',' << Fixed(r.min) << ',' << Fixed(r.max) << ','
+        << Fixed(r.mean) << ',' << Fixed(r.stddev) << ',' << r.limited << ','
         << (r.bound_low ? Fixed(*r.bound_low) : "") << ',' << (r.bound_high ? Fixed(*r.bound_high) : "") << ','
         << (r.within() ? 1 : 0) << '\n';
     out += row.str();

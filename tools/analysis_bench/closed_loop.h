@@ -74,12 +74,6 @@ analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& mo
 analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const render::Renderer& camera,
                               const LoopCondition& condition, uint64_t noise_seed);
 
-// The Table 3 standard deviations of a FAP in its own sign convention (synthesis profiles):
-// smallest and largest over the archetypes that have numbers; nullopt when Table 3 has none.
-struct StdRange {
-  double min = 0, max = 0;
-};
-std::optional<StdRange> Table3Stddev(int fap);
 // The FAPs Table 2 estimates (the ones with Table 3 numbers it can measure).
 bool IsTable2Fap(int fap);
 // FAPs the default face moves non-linearly (rotations, the lids sliding over the eyeballs, and
@@ -129,22 +123,23 @@ std::string AccuracyCsv(const std::vector<LoopResult>& results);
 std::string AccuracySvg(const std::string& accuracy_csv);
 
 // Plausibility of real tracker output: per file, input (3-D / 2-D) and method, each estimated
-// FAP's range, mean and standard deviation over the valid frames, and the bound of the synthesis
-// profiles (3 x Table 3's largest std; top lids up to a full blink, 1024 IRISD).
+// FAP's raw range (AnalysisOptions without limits, as `fba analyze --no-clamp` writes it), and
+// the output's as `fba analyze` writes it by default (limited to the ranges the synthesis
+// profiles allow, synthesis::ProfileFapRange: range, mean, standard deviation over the valid
+// frames, and how many values the limit changed), with that range.
 struct CorpusRow {
   std::string file, input, method;
   int fap = 0;
   int64_t frames = 0;
-  double min = 0, max = 0, mean = 0, stddev = 0;
+  double raw_min = 0, raw_max = 0;       // --no-clamp
+  double min = 0, max = 0, mean = 0, stddev = 0;  // the output
+  int64_t limited = 0;
   std::optional<double> bound_low, bound_high;
-  bool within() const;
+  bool within() const;      // the output inside the range
+  bool raw_within() const;  // the raw estimates inside it
 };
 Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, const render::FaceModel& model);
-// file,input,method,fap,name,frames,min,max,mean,std,bound_low,bound_high,within
+// file,input,method,fap,name,frames,raw_min,raw_max,min,max,mean,std,limited,bound_low,bound_high,within
 std::string CorpusCsv(const std::vector<CorpusRow>& rows);
-
-// The plausibility bound of a FAP: 3 x Table 3's largest std, and for the top lids (which the
-// synthesis closes fully in its blinks) up to 1024.
-std::optional<std::array<double, 2>> PlausibleRange(int fap);
 
 }  // namespace fba::bench
