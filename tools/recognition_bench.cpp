@@ -21,6 +21,7 @@
 #include "synthesis/recognize.h"
 #include "synthesis/synthesize.h"
 #include "tools/analysis_bench/closed_loop.h"
+#include "tools/profile_limits.h"
 #include "tools/recognition_corpus.h"
 #include "tools/svg_plot.h"
 
@@ -232,7 +233,8 @@ FapTrack WithFapUnitNoise(const ClosedLoop& loop, const FapTrack& truth, size_t 
 
 // kPoints: every feature point of the default face posed as the rasterizer poses it (`fba render
 // --points-out`), in model units with landmark noise of sigma pixels of a 512 x 512 render, then
-// the analysis (the model fit, neutral = the first frame, which is neutral).
+// the analysis (the model fit, neutral = the first frame, which is neutral; the output limited to
+// the ranges the synthesis profiles allow, as `fba recognize IN.csv` limits it by default).
 Result<FapTrack> ThroughFeaturePoints(const ClosedLoop& loop, const FapTrack& truth, size_t index, uint64_t seed,
                                       double noise_px) {
   LoopCondition condition;
@@ -245,6 +247,7 @@ Result<FapTrack> ThroughFeaturePoints(const ClosedLoop& loop, const FapTrack& tr
   options.method = analysis::Method::kFit;
   options.neutral_frame = 0;
   options.model = loop.model;
+  options.fap_limits = cli::ProfileFapLimits();
   auto result = analysis::AnalyzeTrack(points, options);
   if (!result.ok()) return Status(result.status().code(), truth.name + ": " + result.status().message());
   return std::move(result->track);
