@@ -4,7 +4,6 @@
 // and written only with --speed. The committed results are tools/data/analysis_bench.csv (.svg)
 // and tools/data/analysis_corpus.csv; tests/analysis compares them with a fresh run.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 #include "fba/file_io.h"
 #include "fba/render/face_model.h"
 #include "synthesis/profile.h"
+#include "tools/cpu_clock.h"
 #include "tools/analysis_bench/closed_loop.h"
 
 namespace {
@@ -107,7 +107,7 @@ void PrintSummary(const std::vector<bench::LoopResult>& results) {
   std::printf("(table2 / worst: RMS error over the Table 2 FAPs relative to each FAP's smallest Table 3 std)\n");
 }
 
-// Frames per second of AnalyzeTrack on a 68-point track (parsing excluded), one thread.
+// Frames per second of AnalyzeTrack on a 68-point track (parsing excluded), one thread, CPU time.
 std::string MeasureSpeed(const fba::render::FaceModel& model, int frames) {
   std::string csv = "method,points,dims,frames,seconds,frames_per_s\n";
   const fba::FapTrack truth = OrDie(bench::SynthesizeCase({"joy", 1.0, 1, true}, 20));
@@ -126,9 +126,10 @@ std::string MeasureSpeed(const fba::render::FaceModel& model, int frames) {
       options.method = m;
       options.neutral_frame = 0;
       options.model = &model;
-      const auto start = std::chrono::steady_clock::now();
+      // CPU time: the machine is shared, so wall time would count other programs' turns too.
+      const double start = fba::cli::ProcessCpuSeconds();
       const an::AnalysisResult result = OrDie(an::AnalyzeTrack(track, options));
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double seconds = fba::cli::ProcessCpuSeconds() - start;
       const double fps = frames / seconds;
       std::printf("speed: %-6s 68pt %dd  %d frames in %.3f s = %.0f frames/s\n", std::string(an::MethodName(m)).c_str(),
                   dims, frames, seconds, fps);
