@@ -262,11 +262,30 @@ void Smooth(std::vector<std::array<double, kNumFaps>>& values, const std::vector
   }
 }
 
-int32_t RoundValue(double v) {
+int32_t RoundValue(double v, const std::optional<FapLimit>& limit) {
   if (!std::isfinite(v)) return 0;  // never reached: estimates are checked before they are kept
-  const double r = std::round(v);
+  double r = std::round(v);
+  // A limited value rounds to the nearest integer inside its limit (a limit of +-105.3 writes 105).
+  if (limit && std::ceil(limit->low) <= std::floor(limit->high))
+    r = std::clamp(r, std::ceil(limit->low), std::floor(limit->high));
   return static_cast<int32_t>(std::clamp(r, static_cast<double>(std::numeric_limits<int32_t>::min()),
                                          static_cast<double>(std::numeric_limits<int32_t>::max())));
+}
+
+// Sets the estimates beyond their FAP's limit to it and counts them.
+void ApplyLimits(const FapLimits& limits, const FapMask& estimated, std::array<double, kNumFaps>& values,
+                 std::array<LimitedFap, kNumFaps>& limited) {
+  for (size_t k = 0; k < static_cast<size_t>(kNumFaps); ++k) {
+    const std::optional<FapLimit>& limit = limits[k];
+    if (!limit || !estimated.test(k)) continue;
+    double& v = values[k];
+    if (v >= limit->low && v <= limit->high) continue;
+    LimitedFap& l = limited[k];
+    l.raw_min = l.values == 0 ? v : std::min(l.raw_min, v);
+    l.raw_max = l.values == 0 ? v : std::max(l.raw_max, v);
+    ++l.values;
+    v = std::clamp(v, limit->low, limit->high);
+  }
 }
 
 }  // namespace
@@ -285,6 +304,14 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
   if (options.fps < 0 || options.fps > 1000) return InvalidArgument("frame rate must be in (0, 1000]");
   if (!(options.smooth_seconds >= 0) || options.smooth_seconds > 60)
     return InvalidArgument("smoothing must be 0..60 seconds");
+  if (!(options.bound_noise >= 0) || !std::isfinite(options.bound_noise))
+    return InvalidArgument("the noise of the bound must be a finite number >= 0");
+  if (!(options.symmetry_stddev >= 0) || !std::isfinite(options.symmetry_stddev))
+    return InvalidArgument("the scale of the symmetry prior must be a finite number >= 0 (0: none)");
+  for (int fap = 1; fap <= kNumFaps; ++fap)
+    if (const auto& limit = options.fap_limits[static_cast<size_t>(fap - 1)];
+        limit && !(std::isfinite(limit->low) && std::isfinite(limit->high) && limit->low <= limit->high))
+      return InvalidArgument("the limit of FAP " + std::to_string(fap) + " must be finite numbers low <= high");
   const render::FaceModel default_model = options.model ? render::FaceModel{} : render::DefaultFace();
   const render::FaceModel& model = options.model ? *options.model : default_model;
 
@@ -319,6 +346,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     for (size_t i = 0; i < track.frames.size(); ++i)
       if (track.frames[i].valid) valid.push_back(i);
     const size_t samples = std::min<size_t>(valid.size(), kNoiseSampleFrames);
+    fit->SampleSymmetry();
     for (size_t k = 0; k < samples; ++k) {
       const detail::FitFrame r = fit->Fit(frame.Apply(track.frames[valid[k * valid.size() / samples]].points));
       if (r.noise_variance >= 0) variances.push_back(r.noise_variance);
@@ -327,7 +355,9 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
       std::nth_element(variances.begin(), variances.begin() + static_cast<ptrdiff_t>(variances.size() / 2), variances.end());
       fit->SetNoise(std::sqrt(variances[variances.size() / 2]));
     }
+    fit->SetSymmetryFloor(options.symmetry_stddev);
     fit->Restart();
+    fit->SetBoundNoise(options.bound_noise);
   } else {
     if (rigid.size() < 3)
       return InvalidArgument(track.source + ": the head-pose alignment needs 3 of the rigid points 3.7, 3.8, 3.11, "
@@ -364,6 +394,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     FrameEstimate estimate;
     estimate.confidence = f.confidence;
     std::array<double, kNumFaps> values = held;
+    std::array<double, kNumFaps> bound{};
     if (f.valid) {
       const FeaturePointSet points = frame.Apply(f.points);
       bool ok = false;
@@ -372,6 +403,7 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
         estimate.converged = r.converged;
         estimate.residual = r.residual;
         ok = r.converged || r.residual > 0;
+        bound = r.bound;
         if (ok)
           for (size_t k = 0; k < static_cast<size_t>(kNumFaps); ++k)
             if (result.estimated.test(k)) values[k] = r.values[k];
@@ -391,11 +423,13 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
           double& v = values[static_cast<size_t>(fap - 1)];
           v = std::max(v, 0.0);
         }
+        ApplyLimits(options.fap_limits, result.estimated, values, result.limited);
       }
     }
     held = values;
     result.values.push_back(values);
     result.frames.push_back(estimate);
+    if (fit && options.bound_noise > 0) result.bounds.push_back(estimate.valid ? bound : std::array<double, kNumFaps>{});
   }
   if (track.invalid_rows > 0)
     result.notes.push_back(std::to_string(track.invalid_rows) + " frames without landmarks hold the previous values");
@@ -415,7 +449,8 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
     out.frame_number = track.frames[i].frame_number;
     for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
       if (result.estimated.test(static_cast<size_t>(fap - 1)))
-        out.set(fap, RoundValue(result.values[i][static_cast<size_t>(fap - 1)]));
+        out.set(fap, RoundValue(result.values[i][static_cast<size_t>(fap - 1)],
+                                options.fap_limits[static_cast<size_t>(fap - 1)]));
     result.track.frames.push_back(out);
   }
   return result;

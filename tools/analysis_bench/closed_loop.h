@@ -45,6 +45,17 @@ std::vector<LoopCase> DefaultCases();
 // A small subset that tests recompute in well under a second: an archetype with blinks and a
 // wheel blend, without the 0.5 and 2 px noise levels. Committed beside the full results.
 std::vector<LoopCase> CheckCases();
+// The calibration set of the fit's symmetry prior (model_fit.h kFitSymmetryStddev): the
+// default cases' emotions and activations at seeds 5 and 7 (7 with blinks), none of which the
+// benchmark evaluates.
+std::vector<LoopCase> CalibrationCases();
+// The RMS left-right difference (model_fit.h RightPartner pairs) of the synthesised tracks, over
+// every frame and every pair the track moves, pooled (first) and per pair (FAP of the left one).
+struct SymmetrySpread {
+  double pooled = 0;
+  std::vector<std::pair<int, double>> per_pair;
+};
+Result<SymmetrySpread> MeasureSymmetrySpread(const std::vector<LoopCase>& cases);
 std::vector<LoopCondition> CheckConditions();
 // Every combination of points {model, 68pt}, dims {3, 2}, noise {0, 0.5, 1, 2} px and rotation
 // {0, 20} degrees.
@@ -63,12 +74,6 @@ analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& mo
 analysis::PointTrack PointsOf(const FapTrack& truth, const render::FaceModel& model, const render::Renderer& camera,
                               const LoopCondition& condition, uint64_t noise_seed);
 
-// The Table 3 standard deviations of a FAP in its own sign convention (synthesis profiles):
-// smallest and largest over the archetypes that have numbers; nullopt when Table 3 has none.
-struct StdRange {
-  double min = 0, max = 0;
-};
-std::optional<StdRange> Table3Stddev(int fap);
 // The FAPs Table 2 estimates (the ones with Table 3 numbers it can measure).
 bool IsTable2Fap(int fap);
 // FAPs the default face moves non-linearly (rotations, the lids sliding over the eyeballs, and
@@ -78,7 +83,12 @@ bool IsNonLinearFap(int fap);
 struct FapError {
   int64_t frames = 0;
   double sum_sq = 0, max_abs = 0, truth_max = 0;
+  // The fit's Cramer-Rao bound (AnalysisOptions::bound_noise at the condition's noise), summed
+  // in squares over the frames that have it.
+  int64_t bound_frames = 0;
+  double bound_sum_sq = 0;
   double rms() const;
+  double bound_rms() const;  // the RMS error no unbiased estimate from these points goes below
 };
 
 struct LoopResult {
@@ -96,12 +106,15 @@ struct LoopResult {
 std::optional<double> TargetOf(const LoopResult& r, int fap);
 
 // Runs every case under every condition with both methods.
+// `symmetry_stddev`: the fit's prior on left-right differences (AnalysisOptions).
 Result<std::vector<LoopResult>> RunClosedLoop(const std::vector<LoopCase>& cases,
                                               const std::vector<LoopCondition>& conditions,
-                                              const render::FaceModel& model);
+                                              const render::FaceModel& model,
+                                              double symmetry_stddev = analysis::kDefaultSymmetryStddev);
 
-// method,points,dims,noise_px,rotation_deg,fap,name,unit,frames,rms,max,truth_max,std_min,std_max,target,meets
-// Numbers with 3 decimals; one row per estimated FAP.
+// method,points,dims,noise_px,rotation_deg,fap,name,unit,frames,rms,max,truth_max,std_min,std_max,target,meets,crb
+// Numbers with 3 decimals; one row per estimated FAP. crb: FapError::bound_rms() for the fit
+// with noise ("inf" where the points do not determine the FAP), empty otherwise.
 std::string AccuracyCsv(const std::vector<LoopResult>& results);
 
 // Two panels: RMS error over the Table 2 FAPs (relative to their smallest Table 3 std) against
@@ -110,22 +123,23 @@ std::string AccuracyCsv(const std::vector<LoopResult>& results);
 std::string AccuracySvg(const std::string& accuracy_csv);
 
 // Plausibility of real tracker output: per file, input (3-D / 2-D) and method, each estimated
-// FAP's range, mean and standard deviation over the valid frames, and the bound of the synthesis
-// profiles (3 x Table 3's largest std; top lids up to a full blink, 1024 IRISD).
+// FAP's raw range (AnalysisOptions without limits, as `fba analyze --no-clamp` writes it), and
+// the output's as `fba analyze` writes it by default (limited to the ranges the synthesis
+// profiles allow, synthesis::ProfileFapRange: range, mean, standard deviation over the valid
+// frames, and how many values the limit changed), with that range.
 struct CorpusRow {
   std::string file, input, method;
   int fap = 0;
   int64_t frames = 0;
-  double min = 0, max = 0, mean = 0, stddev = 0;
+  double raw_min = 0, raw_max = 0;       // --no-clamp
+  double min = 0, max = 0, mean = 0, stddev = 0;  // the output
+  int64_t limited = 0;
   std::optional<double> bound_low, bound_high;
-  bool within() const;
+  bool within() const;      // the output inside the range
+  bool raw_within() const;  // the raw estimates inside it
 };
 Result<std::vector<CorpusRow>> AnalyzeCorpus(const std::string& landmarks_dir, const render::FaceModel& model);
-// file,input,method,fap,name,frames,min,max,mean,std,bound_low,bound_high,within
+// file,input,method,fap,name,frames,raw_min,raw_max,min,max,mean,std,limited,bound_low,bound_high,within
 std::string CorpusCsv(const std::vector<CorpusRow>& rows);
-
-// The plausibility bound of a FAP: 3 x Table 3's largest std, and for the top lids (which the
-// synthesis closes fully in its blinks) up to 1024.
-std::optional<std::array<double, 2>> PlausibleRange(int fap);
 
 }  // namespace fba::bench
