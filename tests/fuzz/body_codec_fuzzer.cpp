@@ -14,6 +14,7 @@
 #include "codec/decoder.h"
 #include "codec/encoder.h"
 #include "byte_source.h"
+#include "streaming_check.h"
 
 namespace {
 
@@ -22,27 +23,11 @@ using ByteSource = fba::fuzz::ByteSource<3>;  // the corpus's format: 3 bytes pe
 void DecodeDamaged(std::span<const uint8_t> stream, const fba::codec::DecoderOptions& options) {
   const fba::codec::DecodeResult whole = fba::codec::DecodeStream(stream, options);
   if (!whole.error.ok() && whole.error.message().empty()) std::abort();
-  fba::codec::StreamDecoder decoder(options);
-  size_t fed = 0, frames = 0;
-  fba::codec::DecodedFrame frame;
-  for (;;) {
-    auto event = decoder.Next(frame);
-    if (!event.ok()) {
-      if (event.status().message() != whole.error.message()) std::abort();
-      break;
-    }
-    if (*event == fba::codec::DecodeEvent::kEndOfStream) break;
-    if (*event == fba::codec::DecodeEvent::kFrame) {
-      if (frames >= whole.frames.size() || !(whole.frames[frames].body == frame.body)) std::abort();
-      ++frames;
-      continue;
-    }
-    if (fed > stream.size()) std::abort();  // more data asked for after the end: a hang
-    if (fed == stream.size()) decoder.PushEnd();
-    else decoder.Push(stream.subspan(fed, 1));
-    ++fed;
-  }
-  if (frames != whole.frames.size()) std::abort();
+  // Byte by byte: every plane boundary falls inside a Push at least once.
+  fba::fuzz::StreamingCheck check;
+  check.error_as_whole = true;
+  fba::fuzz::CheckStreamingMatchesWhole(stream, options, whole, check,
+                                        [](const auto& a, const auto& b) { return a.body == b.body; });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "codec/decoder.h"
+#include "streaming_check.h"
 
 namespace {
 
@@ -27,32 +28,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.resync = resync;
   const fba::codec::DecodeResult whole = fba::codec::DecodeStream(stream, options);
 
-  fba::codec::StreamDecoder decoder(options);
-  size_t fed = 0, frames = 0;
-  fba::codec::DecodedFrame frame;
-  for (;;) {
-    auto event = decoder.Next(frame);
-    if (!event.ok()) {
-      if (event.status().message().empty()) std::abort();
-      break;
-    }
-    if (*event == fba::codec::DecodeEvent::kEndOfStream) break;
-    if (*event == fba::codec::DecodeEvent::kFrame) {
-      if (frames >= whole.frames.size() || !(whole.frames[frames].frame == frame.frame)) std::abort();
-      ++frames;
-      continue;
-    }
-    if (fed == stream.size()) {
-      decoder.PushEnd();
-      ++fed;  // PushEnd once; a further kNeedMoreData after it would be a hang
-      continue;
-    }
-    if (fed > stream.size()) std::abort();
-    const size_t n = std::min(chunk, stream.size() - fed);
-    decoder.Push(stream.subspan(fed, n));
-    fed += n;
-    if (decoder.buffered_bytes() > kMaxBufferedBytes) std::abort();
-  }
-  if (frames != whole.frames.size()) std::abort();
+  fba::fuzz::StreamingCheck check;
+  check.chunk = chunk;
+  check.max_buffered = kMaxBufferedBytes;
+  fba::fuzz::CheckStreamingMatchesWhole(stream, options, whole, check,
+                                        [](const auto& a, const auto& b) { return a.frame == b.frame; });
   return 0;
 }
