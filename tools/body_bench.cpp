@@ -18,7 +18,7 @@
 namespace fba::bench {
 namespace {
 
-using cli::FormatNumber;
+using cli::FormatPrintf;
 
 // Frames out of the streaming decoder (what a player consumes), without building a track.
 size_t DecodeFrames(const std::vector<uint8_t>& bytes) {
@@ -190,11 +190,11 @@ std::string FormatBodyTable(const std::vector<BodyBenchRow>& rows) {
       continue;
     }
     const bool coded = r.bap_quant >= 0;
-    auto speed = [](const std::optional<double>& v) { return v ? FormatNumber("%.0f", *v) : std::string("-"); };
+    auto speed = [](const std::optional<double>& v) { return v ? FormatPrintf("%.0f", *v) : std::string("-"); };
     std::snprintf(line, sizeof line, "%-28s %-11s %8.1f %8.3f %7.2f %9s %9s %8s %8s %6s %9s %9s\n", input.c_str(),
                   r.setting.c_str(), r.bits_per_frame, r.kbit_per_s, r.vs_zlib9,
-                  coded ? FormatNumber("%.0f", r.max_error).c_str() : "0", coded ? FormatNumber("%.1f", r.rms_error).c_str() : "0",
-                  coded ? FormatNumber("%.3f", r.max_degrees).c_str() : "0", coded ? FormatNumber("%.3f", r.rms_degrees).c_str() : "0",
+                  coded ? FormatPrintf("%.0f", r.max_error).c_str() : "0", coded ? FormatPrintf("%.1f", r.rms_error).c_str() : "0",
+                  coded ? FormatPrintf("%.3f", r.max_degrees).c_str() : "0", coded ? FormatPrintf("%.3f", r.rms_degrees).c_str() : "0",
                   coded ? std::to_string(r.bound).c_str() : "", speed(r.encode_fps).c_str(), speed(r.decode_fps).c_str());
     out += line;
   }
@@ -207,17 +207,17 @@ std::string BodyCsv(const std::vector<BodyBenchRow>& rows) {
       "max_degrees,rms_degrees,quant_bound,encode_fps,decode_fps,note\n";
   for (const BodyBenchRow& r : rows) {
     const bool coded = r.bap_quant >= 0 && !r.not_available;
-    auto opt = [](const std::optional<double>& v) { return v ? FormatNumber("%.0f", *v) : std::string(); };
+    auto opt = [](const std::optional<double>& v) { return v ? FormatPrintf("%.0f", *v) : std::string(); };
     out += CsvField(r.input) + "," + r.setting + "," + (r.bap_quant >= 0 ? std::to_string(r.bap_quant) : "") + "," +
            (r.intra_period ? std::to_string(r.intra_period) : "") + "," + std::to_string(r.frames) + "," +
-           FormatNumber("%g", r.fps) + ",";
+           FormatPrintf("%g", r.fps) + ",";
     if (r.not_available) {
       out += ",,,,,,,,,,," + CsvField("n/a: " + *r.not_available) + "\n";
       continue;
     }
-    out += std::to_string(r.bits) + "," + FormatNumber("%.2f", r.bits_per_frame) + "," + FormatNumber("%.4f", r.kbit_per_s) + "," +
-           FormatNumber("%.3f", r.vs_zlib9) + "," + FormatNumber("%.0f", r.max_error) + "," + FormatNumber("%.3f", r.rms_error) + "," +
-           FormatNumber("%.4f", r.max_degrees) + "," + FormatNumber("%.4f", r.rms_degrees) + "," +
+    out += std::to_string(r.bits) + "," + FormatPrintf("%.2f", r.bits_per_frame) + "," + FormatPrintf("%.4f", r.kbit_per_s) + "," +
+           FormatPrintf("%.3f", r.vs_zlib9) + "," + FormatPrintf("%.0f", r.max_error) + "," + FormatPrintf("%.3f", r.rms_error) + "," +
+           FormatPrintf("%.4f", r.max_degrees) + "," + FormatPrintf("%.4f", r.rms_degrees) + "," +
            (coded ? std::to_string(r.bound) : "") + "," + opt(r.encode_fps) + "," + opt(r.decode_fps) + ",\n";
   }
   return out;

@@ -18,7 +18,7 @@ std::string WordName(const syn::Recognizer& recognizer, int word) {
 std::string WordActivation(const syn::Recognizer& recognizer, int word) {
   if (word < 0) return {};
   const auto& activation = recognizer.words().all()[static_cast<size_t>(word)].activation;
-  return activation ? FormatNumber("%.1f", *activation) : std::string();
+  return activation ? FormatPrintf("%.1f", *activation) : std::string();
 }
 
 std::string CandidateName(const syn::Recognizer& recognizer, int candidate) {
@@ -38,10 +38,10 @@ std::string RecognitionCsv(const FapTrack& track, const syn::TrackRecognition& r
     while (segment + 1 < recognition.segments.size() && recognition.segments[segment].last < i) ++segment;
     const int segment_label = recognition.segments.empty() ? f.label : recognition.segments[segment].label;
     const int64_t number = i < track.frames.size() ? track.frames[i].frame_number : static_cast<int64_t>(i);
-    csv += std::to_string(number) + "," + FormatNumber("%.3f", track.time_of(i)) + "," + std::string(syn::LabelName(f.label)) +
+    csv += std::to_string(number) + "," + FormatPrintf("%.3f", track.time_of(i)) + "," + std::string(syn::LabelName(f.label)) +
            "," + std::string(syn::LabelName(segment_label)) + "," + std::string(syn::LabelName(f.top));
-    for (int a = 1; a <= syn::kNumArchetypes; ++a) csv += "," + FormatNumber("%.4f", f.belief[static_cast<size_t>(a)]);
-    csv += "," + CandidateName(recognizer, f.candidate) + "," + (f.top ? FormatNumber("%.2f", f.activation) : std::string()) +
+    for (int a = 1; a <= syn::kNumArchetypes; ++a) csv += "," + FormatPrintf("%.4f", f.belief[static_cast<size_t>(a)]);
+    csv += "," + CandidateName(recognizer, f.candidate) + "," + (f.top ? FormatPrintf("%.2f", f.activation) : std::string()) +
            "," + WordName(recognizer, f.word) + "," + WordActivation(recognizer, f.word) + "," +
            std::to_string(f.measured) + "," + std::to_string(f.profile_size) + "\n";
   }
@@ -52,12 +52,12 @@ std::string RecognitionSummary(const std::string& source, const FapTrack& track,
                                const syn::TrackRecognition& recognition, const syn::Recognizer& recognizer) {
   const syn::RecognizerOptions& options = recognizer.options();
   std::string out = "fba recognize: " + source + " (" + std::to_string(track.frames.size()) + " frames at " +
-                    FormatNumber("%g", track.fps) + " fps)\n";
-  out += "threshold " + FormatNumber("%g", recognition.threshold) + " (a frame whose best belief is below it is 'none'), " +
+                    FormatPrintf("%g", track.fps) + " fps)\n";
+  out += "threshold " + FormatPrintf("%g", recognition.threshold) + " (a frame whose best belief is below it is 'none'), " +
          std::to_string(recognizer.profiles().all().size()) + " profiles and " +
          std::to_string(recognizer.candidates().size() - recognizer.profiles().all().size()) +
          " wheel blends, activation searched " +
-         FormatNumber("%g", syn::kMinRecognisedActivation) + ".." + FormatNumber("%g", syn::kMaxRecognisedActivation) +
+         FormatPrintf("%g", syn::kMinRecognisedActivation) + ".." + FormatPrintf("%g", syn::kMaxRecognisedActivation) +
          ", hysteresis " + std::to_string(syn::HysteresisFrames(options.hysteresis_seconds, track.fps)) + " frames\n";
 
   const syn::LabelCounts counts = syn::CountLabels(track, recognition, recognizer);
@@ -84,13 +84,13 @@ std::string RecognitionSummary(const std::string& source, const FapTrack& track,
   for (const syn::RecognisedSegment& s : recognition.segments) {
     const std::string frames = std::to_string(s.first) + "-" + std::to_string(s.last);
     const std::string seconds =
-        FormatNumber("%.2f", static_cast<double>(s.first) / track.fps) + "-" +
-        FormatNumber("%.2f", static_cast<double>(s.last + 1) / track.fps);
+        FormatPrintf("%.2f", static_cast<double>(s.first) / track.fps) + "-" +
+        FormatPrintf("%.2f", static_cast<double>(s.last + 1) / track.fps);
     std::string word;
     if (s.word >= 0) word = WordName(recognizer, s.word) + " (" + WordActivation(recognizer, s.word) + ")";
     std::snprintf(line, sizeof line, "  %-11s %-13s %-9s %6.3f %10s  %-22s %s\n", frames.c_str(), seconds.c_str(),
                   std::string(syn::LabelName(s.label)).c_str(), s.belief,
-                  s.label ? FormatNumber("%.2f", s.activation).c_str() : "", word.c_str(),
+                  s.label ? FormatPrintf("%.2f", s.activation).c_str() : "", word.c_str(),
                   CandidateName(recognizer, s.candidate).c_str());
     out += line;
   }
