@@ -41,7 +41,6 @@ endfunction()
 # B/sanitizer_suite_labels.txt holds the ctest -L expression that runs it. The whole suite under
 # the sanitizers takes about 25 minutes on 2 cores, beyond CI's budget (README "Robustness").
 add_custom_target(sanitizer_suite)
-set_property(GLOBAL APPEND PROPERTY FBA_SANITIZER_SUITE_LABELS fuzz_replay)
 
 fba_add_test_binary(test_fba fba SANITIZER_SUITE fba_core)
 fba_add_test_binary(test_codec codec USES_CLI fba_codec)

@@ -3,6 +3,9 @@
 #    crashers/<name>/, so the seeds and every past crash replay on each CI run.
 #  - With -DFBA_FUZZ=ON and clang: a libFuzzer binary <name>_fuzz (with ASan + UBSan).
 
+# Every replay is in the sanitizer suite (tests/CMakeLists.txt), by its label.
+set_property(GLOBAL APPEND PROPERTY FBA_SANITIZER_SUITE_LABELS fuzz_replay)
+
 function(fba_add_fuzz_target name)
   set(libs ${ARGN})
   add_executable(${name}_replay ${name}_fuzzer.cpp replay_main.cpp)
