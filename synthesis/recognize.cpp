@@ -253,7 +253,7 @@ bool Recognizer::Better(const ProfileMatch& a, size_t a_index, const ProfileMatc
   return a_index < b_index;
 }
 
-FrameRecognition Recognizer::Recognize(const FapFrame& frame) const {
+FrameRecognition Recognizer::Recognize(const FapFrame& frame, const FapNoise* noise) const {
   FrameRecognition out;
   std::array<ProfileMatch, kNumArchetypes + 1> best{};
   std::array<int, kNumArchetypes + 1> best_index;
@@ -287,7 +287,46 @@ FrameRecognition Recognizer::Recognize(const FapFrame& frame) const {
   out.profile_size = best[top].size;
   out.word = NearestWord(out.top, out.activation);
   if (out.belief[top] >= options_.threshold) out.label = out.top;
+  if (noise) {
+    out.neutral = NeutralDegree(compiled_[static_cast<size_t>(out.candidate)], frame, *noise);
+    if (out.neutral >= out.belief[top]) out.label = kNone;
+  }
   return out;
+}
+
+// The neutral face profiled as Table 3 profiles are (mean ± one standard deviation, eqs. (1)(2)):
+// range [-s, s] with the trapezoid of RangeMembership, on the profile's FAPs that the frame
+// carries (stand-ins as in the match) and whose noise is known; -1 when there are none.
+double Recognizer::NeutralDegree(const CompiledProfile& profile, const FapFrame& frame, const FapNoise& noise) {
+  double degree = 1;
+  bool tested = false;
+  for (const CompiledRange& range : profile.ranges) {
+    const int fap = frame.has(range.fap) ? range.fap : range.stand_in && frame.has(range.stand_in) ? range.stand_in : 0;
+    if (!fap || !noise.known(fap)) continue;
+    const double s = noise.stddev[static_cast<size_t>(fap - 1)];
+    degree *= RangeMembership({fap, -s, s}, frame.value(fap));
+    tested = true;
+  }
+  return tested ? degree : -1;
+}
+
+FapNoise EstimateFapNoise(const FapTrack& track, double reference_frames) {
+  FapNoise noise;
+  std::vector<double> steps;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
+    steps.clear();
+    for (size_t i = 1; i < track.frames.size(); ++i)
+      if (track.frames[i].has(fap) && track.frames[i - 1].has(fap))
+        steps.push_back(std::fabs(static_cast<double>(track.frames[i].value(fap)) - track.frames[i - 1].value(fap)));
+    if (steps.size() < kMinNoisePairs) continue;
+    const auto middle = steps.begin() + static_cast<ptrdiff_t>(steps.size() / 2);
+    std::nth_element(steps.begin(), middle, steps.end());
+    // 1.4826: the median absolute deviation of a normal distribution is 0.6745 of its deviation.
+    const double per_frame = 1.4826 * *middle / std::sqrt(2.0);
+    const double reference = reference_frames > 0 ? 1 / reference_frames : 0;
+    noise.stddev[static_cast<size_t>(fap - 1)] = per_frame * std::sqrt(1 + reference);
+  }
+  return noise;
 }
 
 std::vector<RecognisedSegment> SegmentLabels(const std::vector<FrameRecognition>& frames, int min_frames,
@@ -371,12 +410,15 @@ LabelCounts CountLabels(const FapTrack& track, const TrackRecognition& recogniti
   return counts;
 }
 
-TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recognizer) {
+TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recognizer, const FapNoise* noise) {
   TrackRecognition result;
   result.fps = track.fps;
   result.threshold = recognizer.options().threshold;
   result.frames.reserve(track.frames.size());
-  for (const FapFrame& frame : track.frames) result.frames.push_back(recognizer.Recognize(frame));
+  if (noise) result.noise = *noise;
+  else if (recognizer.options().neutral_hypothesis) result.noise = EstimateFapNoise(track);
+  const FapNoise* used = result.noise ? &*result.noise : nullptr;
+  for (const FapFrame& frame : track.frames) result.frames.push_back(recognizer.Recognize(frame, used));
   result.segments =
       SegmentLabels(result.frames, HysteresisFrames(recognizer.options().hysteresis_seconds, track.fps), recognizer);
   return result;

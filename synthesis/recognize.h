@@ -23,10 +23,16 @@
 //    take part too, each labelled with its larger share's archetype.
 //  * "none" when the best belief is below the threshold, or when no profile had at least half of
 //    its FAPs measured (such profiles take no part).
+//  * The neutral face as a competing hypothesis, where the measurement noise is known (FapNoise;
+//    RecognizeTrack estimates it from the track): profiled as Table 3 profiles are, mean ± one
+//    standard deviation — every FAP in [-s, s] with the same trapezoid — and matched on the best
+//    profile's own measured FAPs. A frame the neutral face explains at least as well as the best
+//    profile is "none": noise alone would show it.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,7 +74,31 @@ struct RecognizerOptions {
   // Segments: a new label must hold this long before it starts a segment (at least 2 frames),
   // so one noisy frame never splits a segment.
   double hysteresis_seconds = 0.1;
+  // The neutral hypothesis: RecognizeTrack estimates each FAP's noise from the track and a frame
+  // the neutral face explains as well as the best profile is "none". Off: belief and threshold only.
+  bool neutral_hypothesis = true;
 };
+
+// Per FAP, the standard deviation of its measurement noise in FAP units; negative where unknown.
+struct FapNoise {
+  std::array<double, kNumFaps> stddev;  // [fap - 1]
+  FapNoise() { stddev.fill(-1); }
+  bool known(int fap) const { return fap >= 1 && fap <= kNumFaps && stddev[static_cast<size_t>(fap - 1)] >= 0; }
+};
+
+// The pairs of consecutive frames a FAP needs before its noise is estimated.
+inline constexpr size_t kMinNoisePairs = 8;
+
+// Each FAP's measurement noise, from the track itself: noise independent from frame to frame
+// doubles its variance in a frame-to-frame difference, while a face moves little in 1/25 s, so
+// s = 1.4826 median |v[i] - v[i-1]| / sqrt(2) over the consecutive frames that both carry the FAP
+// (the median of absolute deviations, robust to the few frames of fast movement; needs
+// kMinNoisePairs). reference_frames: when the values are differences from a neutral reference
+// measured on that many frames with the same noise (the analysis' neutral: 1), that reference's
+// error is in every frame alike, so no difference shows it: its variance s^2 / n is added.
+// 0: the values are as given (a .fap file).
+FapNoise EstimateFapNoise(const FapTrack& track, double reference_frames = 0);
+
 
 // How one profile matches one frame.
 struct ProfileMatch {
@@ -101,6 +131,9 @@ struct FrameRecognition {
   double activation = 0;
   int measured = 0, profile_size = 0;  // of that candidate
   int word = -1;                       // index into WordTable::all(): nearest word of top's category
+  // The neutral hypothesis' degree on the best candidate's measured FAPs whose noise is known
+  // (-1: not tested). label is kNone when it reaches top's belief.
+  double neutral = -1;
 };
 
 // A run of frames with one label, after hysteresis.
@@ -116,6 +149,7 @@ struct RecognisedSegment {
 struct TrackRecognition {
   double fps = 25;
   double threshold = 0;
+  std::optional<FapNoise> noise;  // what the neutral hypothesis used (none: not tested)
   std::vector<FrameRecognition> frames;
   std::vector<RecognisedSegment> segments;
 };
@@ -126,8 +160,9 @@ class Recognizer {
   static Result<Recognizer> Create(const ProfileSet& profiles, const WordTable& words,
                                    const RecognizerOptions& options = {});
 
-  // One frame: low-level values where the mask is set (FAPs 1 and 2 are ignored).
-  FrameRecognition Recognize(const FapFrame& frame) const;
+  // One frame: low-level values where the mask is set (FAPs 1 and 2 are ignored). With `noise`,
+  // the neutral hypothesis is tested too (whatever options().neutral_hypothesis says).
+  FrameRecognition Recognize(const FapFrame& frame, const FapNoise* noise = nullptr) const;
   // One candidate against one frame (for tests and the report).
   ProfileMatch Match(size_t candidate, const FapFrame& frame) const;
 
@@ -154,6 +189,7 @@ class Recognizer {
   };
   Recognizer(const ProfileSet& profiles, const WordTable& words, const RecognizerOptions& options);
   ProfileMatch MatchCompiled(const CompiledProfile& profile, const FapFrame& frame) const;
+  static double NeutralDegree(const CompiledProfile& profile, const FapFrame& frame, const FapNoise& noise);
 
   ProfileSet profiles_;
   WordTable words_;
@@ -168,8 +204,10 @@ class Recognizer {
   std::array<std::vector<std::pair<double, int>>, kNumArchetypes + 1> category_words_;
 };
 
-// Every frame, then the segments (hysteresis from the recognizer's options).
-TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recognizer);
+// Every frame, then the segments (hysteresis from the recognizer's options). The neutral
+// hypothesis uses `noise`, or with options().neutral_hypothesis and no `noise`,
+// EstimateFapNoise(track).
+TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recognizer, const FapNoise* noise = nullptr);
 
 // Groups per-frame labels into segments: a label different from the current segment's starts a
 // new segment only once it has held min_frames frames in a row; shorter runs stay in the

@@ -121,4 +121,8 @@ bool IsLandmarkCsvPath(const std::string& path) {
   return ext == ".csv";
 }
 
+synthesis::FapNoise AnalysedTrackNoise(const analysis::AnalysisResult& result) {
+  return synthesis::EstimateFapNoise(result.track, result.neutral.measured_frames);
+}
+
 }  // namespace fba::cli

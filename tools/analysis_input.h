@@ -12,6 +12,7 @@
 #include "fba/analysis/landmark_csv.h"
 #include "fba/analysis/point_track.h"
 #include "fba/render/face_model.h"
+#include "synthesis/recognize.h"
 
 namespace fba::cli {
 
@@ -34,6 +35,10 @@ struct AnalysedFile {
   analysis::PointTrack points;
   analysis::AnalysisResult result;
 };
+
+// The noise of an analysed track's values, for the recognizer's neutral hypothesis: estimated
+// from the track, plus its neutral reference's (synthesis::EstimateFapNoise).
+synthesis::FapNoise AnalysedTrackNoise(const analysis::AnalysisResult& result);
 
 // Reads the landmark file and estimates its FAP track; throws CliError with the reader's or the
 // analysis' one-line message. Unless args.no_clamp, the estimates are limited to the ranges the

@@ -104,7 +104,8 @@ struct Sending {
   synthesis::SentTrack sent;
 };
 
-Sending ComposeSent(const AnalyzeArgs& args, const FapTrack& estimate) {
+Sending ComposeSent(const AnalyzeArgs& args, const an::AnalysisResult& result) {
+  const FapTrack& estimate = result.track;
   Sending out;
   const synthesis::SendMode mode = *synthesis::ParseSendMode(args.send);
   if (mode == synthesis::SendMode::kEstimated) {
@@ -112,7 +113,9 @@ Sending ComposeSent(const AnalyzeArgs& args, const FapTrack& estimate) {
     return out;
   }
   out.recognizer.emplace(BuildRecognizer(args.recognizer));
-  out.recognition = synthesis::RecognizeTrack(estimate, *out.recognizer);
+  const synthesis::FapNoise noise = AnalysedTrackNoise(result);
+  out.recognition =
+      synthesis::RecognizeTrack(estimate, *out.recognizer, out.recognizer->options().neutral_hypothesis ? &noise : nullptr);
   synthesis::SendOptions options;
   options.mode = mode;
   out.sent = ValueOrThrow(synthesis::ComposeSentTrack(estimate, out.recognition, *out.recognizer, options));
@@ -129,7 +132,7 @@ void RunAnalyze(const AnalyzeArgs& args) {
   const AnalysedFile analysed = AnalyseLandmarkFile(args.input, args.analysis);
   const an::PointTrack& points = analysed.points;
   const an::AnalysisResult& result = analysed.result;
-  const Sending sending = ComposeSent(args, result.track);
+  const Sending sending = ComposeSent(args, result);
   const FapTrack& track = sending.sent.track;
   if (!args.frame_report.empty()) ThrowIfError(WriteFileAtomic(args.frame_report, FrameReport(points, result)));
   ThrowIfError(WriteFileAtomic(args.output, WriteFapText(track)));

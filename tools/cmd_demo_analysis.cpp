@@ -41,6 +41,7 @@ struct Measured {
   std::string description;
   FapTrack estimate;
   std::vector<std::string> warnings;
+  syn::FapNoise noise;  // of the estimate (AnalysedTrackNoise)
 };
 
 // The built-in mixed timeline, its feature points posed on the default face as `fba render
@@ -68,14 +69,16 @@ Measured SynthesisedAndMeasured() {
                 "the built-in mixed timeline (seed %llu), its feature points posed on the default face with %.1f px "
                 "of landmark noise (512x512), fit",
                 static_cast<unsigned long long>(kMeasuredSeed), kMeasuredNoisePx);
-  return {line, std::move(result.track), std::move(result.warnings)};
+  const syn::FapNoise noise = AnalysedTrackNoise(result);
+  return {line, std::move(result.track), std::move(result.warnings), noise};
 }
 
 Measured FromLandmarks(const std::string& path) {
   AnalysisArgs args;
   AnalysedFile analysed = AnalyseLandmarkFile(path, args);
+  const syn::FapNoise noise = AnalysedTrackNoise(analysed.result);
   return {path + " (" + analysed.points.format + "), fit; neutral " + analysed.result.neutral.rule,
-          std::move(analysed.result.track), std::move(analysed.result.warnings)};
+          std::move(analysed.result.track), std::move(analysed.result.warnings), noise};
 }
 
 std::string Segments(const syn::TrackRecognition& recognition, const syn::Recognizer& recognizer, double fps) {
@@ -110,7 +113,7 @@ void RunAnalysisDemo(const std::string& output_dir, const std::string& landmarks
   const syn::ProfileSet profiles;
   const syn::WordTable words;
   const syn::Recognizer recognizer = ValueOrThrow(syn::Recognizer::Create(profiles, words, {}));
-  const syn::TrackRecognition recognition = syn::RecognizeTrack(estimate, recognizer);
+  const syn::TrackRecognition recognition = syn::RecognizeTrack(estimate, recognizer, &measured.noise);
   const syn::SentTrack sent = ValueOrThrow(syn::ComposeSentTrack(estimate, recognition, recognizer, {}));
 
   codec::EncoderOptions enc;

@@ -32,8 +32,15 @@ struct RecognizeArgs {
   std::string send, output;  // Figure 1: what the analysis side sends
 };
 
-// The track to recognise: a .fap as it is, a landmark CSV through the feature-point analysis.
-FapTrack InputTrack(const RecognizeArgs& args, std::ostream& out) {
+// The track to recognise: a .fap as it is, a landmark CSV through the feature-point analysis;
+// and the noise of its values for the neutral hypothesis (an analysed track's values are
+// differences from its neutral reference, whose own noise the track's frames cannot show).
+struct InputTrackNoise {
+  FapTrack track;
+  syn::FapNoise noise;
+};
+
+InputTrackNoise InputTrack(const RecognizeArgs& args, std::ostream& out) {
   if (IsLandmarkCsvPath(args.input)) {
     const AnalysedFile analysed = AnalyseLandmarkFile(args.input, args.analysis);
     out << "analysed    " << args.input << ": " << analysed.points.format << ", method "
@@ -42,22 +49,25 @@ FapTrack InputTrack(const RecognizeArgs& args, std::ostream& out) {
         << " frames without landmarks\n";
     out << "neutral     " << analysed.result.neutral.rule << "\n";
     PrintWarnings(std::cerr, analysed.result.warnings);
-    return analysed.result.track;
+    return {analysed.result.track, AnalysedTrackNoise(analysed.result)};
   }
   FapReadOptions read_options;
   read_options.source_name = args.input;
   read_options.headerless_fps = args.fps;
   FapReadResult read = ValueOrThrow(ReadFapText(ValueOrThrow(ReadWholeFile(args.input)), read_options));
   PrintWarnings(std::cerr, read.warnings);
-  return std::move(read.track);
+  syn::FapNoise noise = syn::EstimateFapNoise(read.track);
+  return {std::move(read.track), noise};
 }
 
 void RunRecognize(const RecognizeArgs& args) {
   const syn::Recognizer recognizer = BuildRecognizer(args.recognizer);
   if (args.send.empty() != args.output.empty()) throw CliError("recognize: --send and -o go together");
   std::ostream& out = args.report == "-" || args.output == "-" ? std::cerr : std::cout;
-  const FapTrack track = InputTrack(args, out);
-  const syn::TrackRecognition recognition = syn::RecognizeTrack(track, recognizer);
+  const InputTrackNoise input = InputTrack(args, out);
+  const FapTrack& track = input.track;
+  const syn::TrackRecognition recognition =
+      syn::RecognizeTrack(track, recognizer, recognizer.options().neutral_hypothesis ? &input.noise : nullptr);
 
   std::optional<FapTrack> sent;
   if (!args.send.empty()) {

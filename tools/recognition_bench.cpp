@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -282,16 +283,24 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
       } else {
         measured = WithFapUnitNoise(loop, track, index, seed, noise_px);
       }
+      // The neutral hypothesis' noise, estimated from the measured track as RecognizeTrack does;
+      // on the points path the estimate is a difference from one noisy neutral frame (frame 0).
+      std::optional<syn::FapNoise> noise;
+      if (recognizer.options().neutral_hypothesis)
+        noise = syn::EstimateFapNoise(measured, loop.path == LoopPath::kPoints ? 1 : 0);
       for (size_t i = 0; i < track.frames.size(); ++i) {
         const double envelope = syn::KeyframeEnvelopes(timeline, track.time_of(i))[0];
         const Phase phase = envelope == 0 ? Phase::kNeutral : envelope == 1 ? Phase::kApex : Phase::kRamp;
         if (phase == Phase::kRamp) continue;
         const FapFrame& frame = measured.frames[i];
         const double start = ThreadSeconds();
-        const syn::FrameRecognition r = recognizer.Recognize(frame);
+        const syn::FrameRecognition r = recognizer.Recognize(frame, noise ? &*noise : nullptr);
         loop.recognise_seconds += ThreadSeconds() - start;
         ++loop.recognised_frames;
-        const double top_belief = r.top ? r.belief[static_cast<size_t>(r.top)] : 0.0;
+        // For the threshold table: the top belief, or 0 where the neutral hypothesis called the
+        // frame none (it is none at every threshold).
+        const bool neutral_won = r.top && r.neutral >= r.belief[static_cast<size_t>(r.top)];
+        const double top_belief = r.top && !neutral_won ? r.belief[static_cast<size_t>(r.top)] : 0.0;
         if (phase == Phase::kNeutral) {
           ++tally.neutral;
           tally.neutral_none += r.label == syn::kNone;

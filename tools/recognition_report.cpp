@@ -1,8 +1,10 @@
 #include "tools/recognition_report.h"
 #include "tools/text_format.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "fba/fap_table.h"
 
@@ -25,13 +27,31 @@ std::string CandidateName(const syn::Recognizer& recognizer, int candidate) {
   return candidate < 0 ? std::string() : recognizer.candidates()[static_cast<size_t>(candidate)].name;
 }
 
+// Whether the neutral hypothesis was tested, the noise it assumed (the median over the profiles'
+// FAPs whose noise the track showed) and how many frames it called none.
+std::string NeutralHypothesisLine(const syn::TrackRecognition& recognition, const syn::Recognizer& recognizer) {
+  if (!recognition.noise) return "neutral hypothesis: off (--no-neutral-hypothesis)\n";
+  std::vector<double> known;
+  for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap)
+    if (recognizer.expressive_faps().test(static_cast<size_t>(fap - 1)) && recognition.noise->known(fap))
+      known.push_back(recognition.noise->stddev[static_cast<size_t>(fap - 1)]);
+  size_t called_none = 0;
+  for (const syn::FrameRecognition& f : recognition.frames)
+    called_none += f.top && f.label == syn::kNone && f.neutral >= f.belief[static_cast<size_t>(f.top)];
+  if (known.empty()) return "neutral hypothesis: no FAP's noise could be estimated (too few frames), not tested\n";
+  std::sort(known.begin(), known.end());
+  return "neutral hypothesis: noise estimated from the track on " + std::to_string(known.size()) +
+         " FAPs (median " + FormatPrintf("%.2f", known[known.size() / 2]) + " FAP units); " +
+         std::to_string(called_none) + " frames it explains as well as the best profile are 'none'\n";
+}
+
 }  // namespace
 
 std::string RecognitionCsv(const FapTrack& track, const syn::TrackRecognition& recognition,
                            const syn::Recognizer& recognizer) {
   std::string csv = "frame,time,label,segment_label,top";
   for (int a = 1; a <= syn::kNumArchetypes; ++a) csv += ",belief_" + std::string(ExpressionName(a));
-  csv += ",profile,activation,word,word_activation,faps_measured,profile_faps\n";
+  csv += ",profile,activation,word,word_activation,faps_measured,profile_faps,neutral\n";
   size_t segment = 0;
   for (size_t i = 0; i < recognition.frames.size(); ++i) {
     const syn::FrameRecognition& f = recognition.frames[i];
@@ -43,7 +63,8 @@ std::string RecognitionCsv(const FapTrack& track, const syn::TrackRecognition& r
     for (int a = 1; a <= syn::kNumArchetypes; ++a) csv += "," + FormatPrintf("%.4f", f.belief[static_cast<size_t>(a)]);
     csv += "," + CandidateName(recognizer, f.candidate) + "," + (f.top ? FormatPrintf("%.2f", f.activation) : std::string()) +
            "," + WordName(recognizer, f.word) + "," + WordActivation(recognizer, f.word) + "," +
-           std::to_string(f.measured) + "," + std::to_string(f.profile_size) + "\n";
+           std::to_string(f.measured) + "," + std::to_string(f.profile_size) + "," +
+           (f.neutral >= 0 ? FormatPrintf("%.4f", f.neutral) : std::string()) + "\n";
   }
   return csv;
 }
@@ -59,6 +80,8 @@ std::string RecognitionSummary(const std::string& source, const FapTrack& track,
          " wheel blends, activation searched " +
          FormatPrintf("%g", syn::kMinRecognisedActivation) + ".." + FormatPrintf("%g", syn::kMaxRecognisedActivation) +
          ", hysteresis " + std::to_string(syn::HysteresisFrames(options.hysteresis_seconds, track.fps)) + " frames\n";
+
+  out += NeutralHypothesisLine(recognition, recognizer);
 
   const syn::LabelCounts counts = syn::CountLabels(track, recognition, recognizer);
   out += "frames per label (" + std::to_string(counts.expressive_frames) + " of " +

@@ -25,6 +25,9 @@ void AddRecognizerOptions(CLI::App* cmd, RecognizerArgs& args) {
       ->check(CLI::IsMember({"printed", "physical"}));
   cmd->add_flag("--no-wheel-blends", args.no_wheel_blends,
                 "match the profiles only, not the blends of neighbouring archetypes");
+  cmd->add_flag("--no-neutral-hypothesis", args.no_neutral_hypothesis,
+                "label by belief and threshold only; by default a frame the neutral face explains as well as the best "
+                "profile, given the noise estimated from the track, is 'none' (synthesis/README.md)");
 }
 
 syn::Recognizer BuildRecognizer(const RecognizerArgs& args) {
@@ -39,6 +42,7 @@ syn::Recognizer BuildRecognizer(const RecognizerArgs& args) {
   if (args.threshold) options.threshold = *args.threshold;
   options.hysteresis_seconds = args.hysteresis;
   options.wheel_blends = !args.no_wheel_blends;
+  options.neutral_hypothesis = !args.no_neutral_hypothesis;
   options.angles = args.angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
   return ValueOrThrow(syn::Recognizer::Create(profiles, words, options));
 }

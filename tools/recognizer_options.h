@@ -20,6 +20,7 @@ struct RecognizerArgs {
   std::string angles = "whissell";
   std::string lower_lip = "printed";
   bool no_wheel_blends = false;
+  bool no_neutral_hypothesis = false;
 };
 
 void AddRecognizerOptions(CLI::App* cmd, RecognizerArgs& args);

@@ -78,6 +78,7 @@ Result<Neutral> NeutralFromTrack(const PointTrack& track, std::vector<std::strin
       n.what = "py-feat's neutral template";
       n.report.frame_index.reset();
       n.report.rule = "py-feat's neutral template (a single frame, not neutral)";
+      n.report.measured_frames = 0;
       return n;
     }
     warnings.push_back(none + "; taking that frame as the neutral, so the FAPs are relative to it (name a neutral with "
@@ -106,7 +107,9 @@ Result<Neutral> ChooseNeutral(const PointTrack& track, const AnalysisOptions& op
       Neutral n;
       n.points = f.points;
       n.what = NeutralName(track, f);
-      n.report = {"frame " + std::to_string(f.frame_number) + " (named)", i, true};
+      n.report.rule = "frame " + std::to_string(f.frame_number) + " (named)";
+      n.report.frame_index = i;
+      n.report.evidence = true;
       return n;
     }
     return InvalidArgument(track.source + ": no frame numbered " + std::to_string(*options.neutral_frame) +
@@ -134,6 +137,7 @@ Result<Neutral> ChooseNeutral(const PointTrack& track, const AnalysisOptions& op
     n.report.rule = "py-feat's neutral template (asked for): a generic face, so the FAPs also hold how this face's "
                     "proportions differ from it";
     n.report.evidence = true;
+    n.report.measured_frames = 0;
     return n;
   }
   return NeutralFromTrack(track, warnings, true);

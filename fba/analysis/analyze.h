@@ -109,6 +109,9 @@ struct NeutralReport {
   std::string rule;                  // one line: which neutral and why
   std::optional<size_t> frame_index; // index into the track's frames, when it is one of them
   bool evidence = false;             // the input showed the chosen frame to be neutral
+  // How many tracked frames the neutral points come from: 1 (one frame, its landmark noise in
+  // every estimate alike), 0 (py-feat's template: no landmark noise).
+  int measured_frames = 1;
 };
 
 struct AnalysisResult {

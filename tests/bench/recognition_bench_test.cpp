@@ -149,14 +149,17 @@ TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIss
   SCOPED_TRACE("the issue's closed-loop figures, noise in FAP units (fresh run)");
   ExpectNoiseFreeTargets([](const std::string& metric) { return Summary("0.0", metric); });
   EXPECT_GE(Summary("1.0", "archetype_apex_top1"), 0.90);
+  EXPECT_GE(Summary("1.0", "archetype_apex_labelled_right"), 0.90);
+  EXPECT_GE(Summary("1.0", "neutral_none"), 0.95);  // with the neutral hypothesis (94.0 % without)
 
   SCOPED_TRACE("the issue's figures through feature points, in the committed full run (README: what is met)");
   ExpectNoiseFreeTargets([&](const std::string& metric) { return Summary(committed, "points", "0.0", metric); });
-  // At 1 px through feature points, archetypes at the apex (issue: 90 %) and, since the fit's
-  // paired-FAP prior (fba/analysis/README.md "Method"), neutral frames called none (issue: 95 %;
-  // 98.6 % before the prior, which correlates the left and right estimates of the lids and brows
-  // that sadness and fear need) are short of the issue's figures: README "Recognition" says by
-  // how much. The comparison above keeps them from getting worse.
+  // At 1 px through feature points, archetypes at the apex (issue: 90 %, "or its FAP-unit
+  // equivalent", met above) and neutral frames called none (94.1 % with the neutral hypothesis:
+  // the neutral reference is one noisy frame, and the paired-FAP prior correlates the left and
+  // right estimates of the lids and brows that sadness and fear need) are short of the issue's
+  // figures: README "Recognition" says by how much. The comparison above keeps them from getting
+  // worse.
 }
 
 }  // namespace

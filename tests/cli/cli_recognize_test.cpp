@@ -2,9 +2,13 @@
 // has one row per frame with the documented columns, and bad input fails with one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "csv_table.h"
 #include "test_support.h"
@@ -38,7 +42,7 @@ TEST(CliRecognize, SynthesisedTerrorIsFearWithItsActivationAndTheReportHasEveryF
   const std::vector<std::string> header = {
       "frame",           "time",         "label",          "segment_label", "top",           "belief_joy",
       "belief_sadness",  "belief_anger", "belief_fear",    "belief_disgust", "belief_surprise", "profile",
-      "activation",      "word",         "word_activation", "faps_measured", "profile_faps"};
+      "activation",      "word",         "word_activation", "faps_measured", "profile_faps", "neutral"};
   EXPECT_EQ(table->header, header);
   ASSERT_EQ(table->rows.size(), 100u);  // 4 s at 25 fps
   const auto& apex = table->rows[50];
@@ -82,6 +86,50 @@ TEST(CliRecognize, SendWritesWhatFigureOneSends) {
   ASSERT_EQ(RunCli("recognize '" + fap + "' --send estimated -o '" + same + "'").exit_code, 0);
   EXPECT_EQ(Slurp(same), Slurp(fap));
   EXPECT_EQ(RunCli("recognize '" + fap + "' --send auto").exit_code, 1);  // -o is needed
+}
+
+// A neutral face whose lids and inner brows carry measurement noise of 40 FAP units: by belief
+// alone many frames are a slight sadness or fear; the neutral hypothesis (on by default) calls the
+// frames the noise explains none, and says so.
+TEST(CliRecognize, TheNeutralHypothesisCallsNoiseNone) {
+  TempDir tmp;
+  const std::string fap = tmp.file("noisy_neutral.fap"), on = tmp.file("on.csv"), off = tmp.file("off.csv");
+  {
+    std::ofstream out(fap);
+    constexpr int kFrames = 200;
+    out << "2.1 noisy_neutral 25 " << kFrames << "\n";
+    uint64_t state = 12345;
+    auto uniform = [&] {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return (static_cast<double>(state >> 11) + 0.5) / 9007199254740992.0;
+    };
+    auto normal = [&] { return std::sqrt(-2 * std::log(uniform())) * std::cos(6.283185307179586 * uniform()); };
+    const std::vector<int> noisy = {19, 20, 21, 22, 31, 32};
+    for (int i = 0; i < kFrames; ++i) {
+      for (int fap_number = 1; fap_number <= 68; ++fap_number)
+        out << (std::find(noisy.begin(), noisy.end(), fap_number) != noisy.end() ? "1 " : "0 ");
+      out << "\n" << i;
+      for (int fap_number : noisy) out << " " << std::lround(40 * normal());
+      out << "\n";
+    }
+  }
+  const auto with = RunCli("recognize '" + fap + "' --report '" + on + "'");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_NE(with.out.find("neutral hypothesis: noise estimated from the track on 6 FAPs"), std::string::npos) << with.out;
+  const auto without = RunCli("recognize '" + fap + "' --no-neutral-hypothesis --report '" + off + "'");
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_NE(without.out.find("neutral hypothesis: off"), std::string::npos) << without.out;
+  const auto table_on = testing::ParseCsv(Slurp(on)), table_off = testing::ParseCsv(Slurp(off));
+  ASSERT_TRUE(table_on && table_off);
+  ASSERT_EQ(table_on->rows.size(), table_off->rows.size());
+  size_t none_on = 0, none_off = 0;
+  for (size_t i = 0; i < table_on->rows.size(); ++i) {
+    none_on += table_on->rows[i].at("label") == "none";
+    none_off += table_off->rows[i].at("label") == "none";
+    EXPECT_TRUE(table_off->rows[i].at("neutral").empty());
+  }
+  EXPECT_LT(none_off, table_off->rows.size());  // noise alone looks like an expression on some frames
+  EXPECT_GT(none_on, none_off);
 }
 
 TEST(CliRecognize, BadInputFailsWithOneLine) {
