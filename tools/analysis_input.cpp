@@ -14,22 +14,35 @@ namespace {
 
 namespace an = fba::analysis;
 
-// --neutral: a frame number as the input numbers its frames, or "template".
+// --neutral: a frame number as the input numbers its frames, FIRST-LAST (the mean of those
+// frames), or "template".
 void ParseNeutral(const std::string& text, an::AnalysisOptions& options) {
   if (text.empty()) return;
   if (text == "template") {
     options.neutral_template = true;
     return;
   }
-  size_t used = 0;
-  long long number = 0;
-  try {
-    number = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+  const std::string expected = "--neutral '" + text + "': expected a frame number, FIRST-LAST or 'template'";
+  auto number_of = [&](const std::string& part) {
+    size_t used = 0;
+    long long number = 0;
+    try {
+      number = std::stoll(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (part.empty() || used != part.size()) throw CliError(expected);
+    return static_cast<int64_t>(number);
+  };
+  const size_t dash = text.find('-', 1);  // a leading '-' is a sign
+  if (dash == std::string::npos) {
+    options.neutral_frame = number_of(text);
+    return;
   }
-  if (used != text.size()) throw CliError("--neutral '" + text + "': expected a frame number or 'template'");
-  options.neutral_frame = number;
+  options.neutral_frame = number_of(text.substr(0, dash));
+  options.neutral_last_frame = number_of(text.substr(dash + 1));
+  if (*options.neutral_last_frame < *options.neutral_frame)
+    throw CliError("--neutral '" + text + "': the last frame is before the first");
 }
 
 }  // namespace
@@ -40,7 +53,8 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps) {
   cmd->add_option("--format", args.format, "input format: auto (from the header), openface, py-feat, points")
       ->check(CLI::IsMember({"auto", "openface", "py-feat", "points"}));
   cmd->add_flag("--2d", args.two_d, "use the 2-D image landmarks (OpenFace x_i/y_i; points CSV px/py)");
-  cmd->add_option("--neutral", args.neutral, "neutral face: a frame number as the input numbers it, or 'template'");
+  cmd->add_option("--neutral", args.neutral, "neutral face: a frame number as the input numbers it, FIRST-LAST (the mean of those frames, each aligned to "
+                  "the first), or 'template'");
   cmd->add_option("--neutral-file", args.neutral_file, "neutral face from another landmark file (its most neutral frame)");
   if (with_fps)
     cmd->add_option("--fps", args.fps, "output frame rate (default: from the input's timestamps, else 25)")

@@ -29,6 +29,7 @@ struct BenchArgs {
   bool no_render = false, no_timing = false;
   std::string csv, sizes_csv, plot;
   bool recognition = false;
+  int neutral_frames = bench::kLeadInFrames;
   std::string corpus, lower_lip = "printed";
   bool no_wheel_blends = false;
   std::vector<std::string> body_inputs;
@@ -56,6 +57,7 @@ void RunRecognitionBench(const BenchArgs& args) {
   options.corpus_dir = args.corpus;
   options.timing = options.timing && !args.no_timing;
   options.wheel_blends = !args.no_wheel_blends;
+  options.neutral_frames = args.neutral_frames;
   if (args.check && args.loop != "all") throw CliError("bench: --check runs the points loop's check set; leave out --loop");
   if (args.loop == "fap-units") options.paths = {bench::LoopPath::kFapUnits};
   if (args.loop == "points") options.paths = {bench::LoopPath::kPoints};
@@ -178,6 +180,10 @@ void AddBenchCommand(CLI::App& app) {
                   "with --recognition: the closed loop's path: all (default), fap-units (noise in FAP units), points "
                   "(through feature points and the analysis)")
       ->check(CLI::IsMember({"all", "fap-units", "points"}));
+  cmd->add_option("--neutral-frames", args->neutral_frames,
+                  "with --recognition: the points loop's neutral reference, the mean of the first N frames (1.." +
+                      std::to_string(bench::kLeadInFrames) + ", default " + std::to_string(bench::kLeadInFrames) +
+                      ": the neutral lead-in; 1: one noisy frame)");
   cmd->add_flag("--check", args->check,
                 "with --recognition: only the check set (the points loop on a subset, seed 1, 0 and 1 px, the "
                 "default threshold) that tests recompute");

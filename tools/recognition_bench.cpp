@@ -206,6 +206,7 @@ struct ClosedLoop {
   // FAP units of noise per pixel of landmark noise, by FAP, and the Table 2 feature it comes from.
   std::array<double, kNumFaps> sigma_per_px{};
   std::array<int, kNumFaps> feature{};
+  int neutral_frames = 1;  // kPoints: frames averaged into the analysis' neutral (not scored)
   double recognise_seconds = 0, analysis_seconds = 0;
   size_t recognised_frames = 0, analysed_frames = 0;
 };
@@ -231,8 +232,9 @@ FapTrack WithFapUnitNoise(const ClosedLoop& loop, const FapTrack& truth, size_t 
 
 // kPoints: every feature point of the default face posed as the rasterizer poses it (`fba render
 // --points-out`), in model units with landmark noise of sigma pixels of a 512 x 512 render, then
-// the analysis (the model fit, neutral = the first frame, which is neutral; the output limited to
-// the ranges the synthesis profiles allow, as `fba recognize IN.csv` limits it by default).
+// the analysis (the model fit; neutral = the mean of the first loop.neutral_frames frames, which
+// are neutral, as `fba analyze --neutral 0-14` takes it; the output limited to the ranges the
+// synthesis profiles allow, as `fba recognize IN.csv` limits it by default).
 Result<FapTrack> ThroughFeaturePoints(const ClosedLoop& loop, const FapTrack& truth, size_t index, uint64_t seed,
                                       double noise_px) {
   LoopCondition condition;
@@ -244,6 +246,7 @@ Result<FapTrack> ThroughFeaturePoints(const ClosedLoop& loop, const FapTrack& tr
   analysis::AnalysisOptions options;
   options.method = analysis::Method::kFit;
   options.neutral_frame = 0;
+  if (loop.neutral_frames > 1) options.neutral_last_frame = loop.neutral_frames - 1;
   options.model = loop.model;
   options.fap_limits = cli::ProfileFapLimits();
   auto result = analysis::AnalyzeTrack(points, options);
@@ -284,14 +287,16 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
         measured = WithFapUnitNoise(loop, track, index, seed, noise_px);
       }
       // The neutral hypothesis' noise, estimated from the measured track as RecognizeTrack does;
-      // on the points path the estimate is a difference from one noisy neutral frame (frame 0).
+      // on the points path the estimate is a difference from the analysis' neutral reference.
+      const bool points = loop.path == LoopPath::kPoints;
       std::optional<syn::FapNoise> noise;
       if (recognizer.options().neutral_hypothesis)
-        noise = syn::EstimateFapNoise(measured, loop.path == LoopPath::kPoints ? 1 : 0);
+        noise = syn::EstimateFapNoise(measured, points ? loop.neutral_frames : 0);
       for (size_t i = 0; i < track.frames.size(); ++i) {
         const double envelope = syn::KeyframeEnvelopes(timeline, track.time_of(i))[0];
         const Phase phase = envelope == 0 ? Phase::kNeutral : envelope == 1 ? Phase::kApex : Phase::kRamp;
         if (phase == Phase::kRamp) continue;
+        if (points && i < static_cast<size_t>(loop.neutral_frames)) continue;  // the reference itself
         const FapFrame& frame = measured.frames[i];
         const double start = ThreadSeconds();
         const syn::FrameRecognition r = recognizer.Recognize(frame, noise ? &*noise : nullptr);
@@ -406,7 +411,11 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
   recognizer_options.wheel_blends = options.wheel_blends;
   FBA_ASSIGN_OR_RETURN(const syn::Recognizer recognizer, syn::Recognizer::Create(profiles, words, recognizer_options));
 
+  if (options.neutral_frames < 1 || options.neutral_frames > kLeadInFrames)
+    return InvalidArgument("the points loop's neutral reference: 1.." + std::to_string(kLeadInFrames) +
+                           " frames (the neutral lead-in), not " + std::to_string(options.neutral_frames));
   ClosedLoop loop;
+  loop.neutral_frames = options.neutral_frames;
   loop.items = ClosedLoopItems(words, recognizer.options().angles);
   if (options.item_subset) {
     std::vector<Item> subset;
@@ -468,8 +477,9 @@ Result<RecognitionBenchResult> RunRecognitionBench(const RecognitionBenchOptions
     const std::string test_set(LoopPathName(path)), calibration_set = test_set + "-calibration";
     report += path == LoopPath::kPoints
                   ? "=== Through feature points: every feature point of the default face (model units, 3-D), noise sigma px "
-                    "of a 512x512 render per coordinate, the analysis' model fit (neutral = frame 0), the recognizer\n\n"
-                  : "=== FAPs with the noise in FAP units: Table 2's FAPs, sigma px per landmark as above\n\n";
+                    "of a 512x512 render per coordinate, the analysis' model fit (neutral = the mean of the first " +
+                        std::to_string(loop.neutral_frames) + " frames, not scored), the recognizer\n\n"
+                  : std::string("=== FAPs with the noise in FAP units: Table 2's FAPs, sigma px per landmark as above\n\n");
     const double analysis_seconds_before = loop.analysis_seconds;
     const size_t analysed_before = loop.analysed_frames;
     // The calibration table first: it fixes the threshold the test numbers are then read at.

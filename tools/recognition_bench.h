@@ -27,9 +27,13 @@ namespace fba::bench {
 //  * kPoints: through feature points — every feature point of the default face posed as the
 //    rasterizer poses it (`fba render --points-out`), with Gaussian landmark noise of sigma
 //    pixels of a 512 x 512 render on each coordinate (3-D, model units), then the feature-point
-//    analysis (fba/analysis, the model fit) and the recognizer.
+//    analysis (fba/analysis, the model fit, the neutral reference the mean of the neutral lead-in)
+//    and the recognizer.
 enum class LoopPath { kFapUnits, kPoints };
 std::string_view LoopPathName(LoopPath path);  // "fap-units", "points"
+
+// Each closed-loop track is neutral for its first 0.6 s at 25 fps (before the onset): 15 frames.
+inline constexpr int kLeadInFrames = 15;
 
 struct RecognitionBenchOptions {
   std::vector<LoopPath> paths = {LoopPath::kFapUnits, LoopPath::kPoints};
@@ -44,6 +48,9 @@ struct RecognitionBenchOptions {
   // Only the six archetypes, each at activations 2 and 7, and every tenth word: the check set that
   // tests recompute quickly (CheckOptions()).
   bool item_subset = false;
+  // kPoints: the analysis' neutral reference is the mean of this many first frames (all neutral:
+  // at most kLeadInFrames); those frames are not scored, their estimates sharing its noise.
+  int neutral_frames = kLeadInFrames;
 };
 
 // The check set: the points loop on the item subset, seed 1, noise 0 and 1 px, no calibration

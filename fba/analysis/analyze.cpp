@@ -97,7 +97,50 @@ Result<Neutral> NeutralFromTrack(const PointTrack& track, std::vector<std::strin
   return n;
 }
 
+// The neutral as the mean of the frames numbered first..last that have landmarks, each aligned to
+// the first of them (AlignPoints over the points the track tracks in every frame) so that head
+// movement between them does not blur it.
+Result<Neutral> NeutralFromFrames(const PointTrack& track, int64_t first, int64_t last) {
+  const std::string range = std::to_string(first) + "-" + std::to_string(last);
+  if (last < first) return InvalidArgument(track.source + ": neutral frames " + range + ": the last is before the first");
+  std::vector<size_t> frames;
+  int64_t without_landmarks = 0;
+  for (size_t i = 0; i < track.frames.size(); ++i) {
+    const PointFrame& f = track.frames[i];
+    if (f.frame_number < first || f.frame_number > last) continue;
+    if (f.valid) frames.push_back(i);
+    else ++without_landmarks;
+  }
+  if (frames.empty())
+    return InvalidArgument(track.source + ": no frame numbered " + range + " with landmarks to take as the neutral face");
+  const PointFrame& reference = track.frames[frames.front()];
+  const std::vector<FeaturePointId> shared = track.common_points();
+  Neutral n;
+  n.what = track.source + ":" + std::to_string(reference.line) + ": neutral frames " + range;
+  std::vector<std::pair<FeaturePointId, Eigen::Vector3d>> sums;
+  for (const FeaturePointId id : shared)
+    if (reference.points.get(id)) sums.emplace_back(id, Eigen::Vector3d::Zero());
+  for (const size_t i : frames) {
+    const PointFrame& f = track.frames[i];
+    const auto to_reference = detail::AlignPoints(f.points, reference.points, shared, track.dimensions);
+    if (!to_reference)
+      return InvalidArgument(FrameName(track, f) + ": too few points to align it with neutral frame " +
+                             std::to_string(reference.frame_number) + " (3 are needed)");
+    for (auto& [id, sum] : sums) sum += to_reference->Apply(detail::ToEigen(*f.points.get(id)));
+  }
+  for (const auto& [id, sum] : sums) n.points.set(id, detail::FromEigen(sum / static_cast<double>(frames.size())));
+  n.report.rule = "frames " + range + " (named): the mean of " + std::to_string(frames.size()) +
+                  " frames, each aligned to the first" +
+                  (without_landmarks ? " (" + std::to_string(without_landmarks) + " without landmarks left out)" : "");
+  n.report.frame_index = frames.front();
+  n.report.evidence = true;
+  n.report.measured_frames = static_cast<int>(frames.size());
+  return n;
+}
+
 Result<Neutral> ChooseNeutral(const PointTrack& track, const AnalysisOptions& options, std::vector<std::string>& warnings) {
+  if (options.neutral_frame && options.neutral_last_frame)
+    return NeutralFromFrames(track, *options.neutral_frame, *options.neutral_last_frame);
   if (options.neutral_frame) {
     for (size_t i = 0; i < track.frames.size(); ++i) {
       const PointFrame& f = track.frames[i];

@@ -70,6 +70,10 @@ struct AnalysisOptions {
   Method method = Method::kFit;
   // Neutral reference, in order of preference:
   std::optional<int64_t> neutral_frame;       // the frame with this number (as the input numbers it)
+  // With neutral_frame: the frames numbered neutral_frame..neutral_last_frame (those with
+  // landmarks), each aligned to the first by a similarity over the points they share and
+  // averaged: n frames of landmark noise weigh 1/n in every estimate instead of 1.
+  std::optional<int64_t> neutral_last_frame;
   const PointTrack* neutral_track = nullptr;  // a separate neutral recording (its most neutral frame)
   bool neutral_template = false;              // py-feat's template (2-D 68-point tracks only)
   // Frame rate of the output; 0 takes the input's (timestamps), else kDefaultFps.
@@ -110,7 +114,7 @@ struct NeutralReport {
   std::optional<size_t> frame_index; // index into the track's frames, when it is one of them
   bool evidence = false;             // the input showed the chosen frame to be neutral
   // How many tracked frames the neutral points come from: 1 (one frame, its landmark noise in
-  // every estimate alike), 0 (py-feat's template: no landmark noise).
+  // every estimate alike), n (the mean of n frames), 0 (py-feat's template: no landmark noise).
   int measured_frames = 1;
 };
 

@@ -29,6 +29,10 @@ TEST(CliAnalyze, SynthRenderPointsAnalyzeGivesTheSynthesisedTrackBack) {
     const auto r = RunCli("analyze " + Q(points) + " -o " + Q(back) + " --neutral 0 --method " + method);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("neutral     frame 0 (named)"), std::string::npos) << r.out;
+    // A range of frames: their mean, each aligned to the first, is the reference.
+    const auto range = RunCli("analyze " + Q(points) + " -o " + Q(tmp.file("range.fap")) + " --neutral 0-2 --method " + method);
+    ASSERT_EQ(range.exit_code, 0) << range.err;
+    EXPECT_NE(range.out.find("neutral     frames 0-2 (named): the mean of 3 frames"), std::string::npos) << range.out;
     const auto a = ReadFapFile(fap), b = ReadFapFile(back);
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(b->track.frames.size(), a->track.frames.size());
@@ -104,7 +108,13 @@ TEST(CliAnalyze, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(RunCli("analyze " + Q(bad)).exit_code, 1);  // no -o
   const auto neutral = RunCli("analyze " + Q(bad) + " -o " + Q(out) + " --neutral abc");
   EXPECT_EQ(neutral.exit_code, 1);
-  EXPECT_NE(neutral.err.find("expected a frame number or 'template'"), std::string::npos);
+  EXPECT_NE(neutral.err.find("expected a frame number, FIRST-LAST or 'template'"), std::string::npos);
+  for (const char* range : {"5-2", "1-x", "3-", "-"}) {
+    const auto bad_range = RunCli("analyze " + Q(bad) + " -o " + Q(out) + " --neutral " + range);
+    EXPECT_EQ(bad_range.exit_code, 1) << range;
+    EXPECT_TRUE(!bad_range.err.empty() && bad_range.err.find('\n') == bad_range.err.size() - 1) << bad_range.err;
+    EXPECT_NE(bad_range.err.find(std::string("--neutral '") + range + "'"), std::string::npos) << bad_range.err;
+  }
   EXPECT_EQ(RunCli("analyze " + Q(bad) + " -o " + Q(out) + " --method magic").exit_code, 2);  // CLI11 usage error
 }
 

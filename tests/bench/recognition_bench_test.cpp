@@ -154,12 +154,11 @@ TEST(RecognitionBench, FreshRunAgainstTheCommittedTableTheThresholdRuleAndTheIss
 
   SCOPED_TRACE("the issue's figures through feature points, in the committed full run (README: what is met)");
   ExpectNoiseFreeTargets([&](const std::string& metric) { return Summary(committed, "points", "0.0", metric); });
-  // At 1 px through feature points, archetypes at the apex (issue: 90 %, "or its FAP-unit
-  // equivalent", met above) and neutral frames called none (94.1 % with the neutral hypothesis:
-  // the neutral reference is one noisy frame, and the paired-FAP prior correlates the left and
-  // right estimates of the lids and brows that sadness and fear need) are short of the issue's
-  // figures: README "Recognition" says by how much. The comparison above keeps them from getting
-  // worse.
+  EXPECT_GE(Summary(committed, "points", "1.0", "archetype_apex_top1"), 0.90);
+  EXPECT_GE(Summary(committed, "points", "1.0", "archetype_apex_labelled_right"), 0.90);
+  // At 1 px through feature points, neutral frames called none (issue: 95 %; met in the FAP-unit
+  // loop above) are short of it: README "Recognition" says by how much. The comparison above keeps
+  // it from getting worse.
 }
 
 }  // namespace
