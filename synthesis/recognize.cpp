@@ -407,6 +407,12 @@ LabelCounts CountLabels(const FapTrack& track, const TrackRecognition& recogniti
   for (int label = 0; label <= kNumArchetypes; ++label)
     if (counts.frames[static_cast<size_t>(label)] > counts.frames[static_cast<size_t>(counts.majority)])
       counts.majority = label;
+  for (int label = 1; label <= kNumArchetypes; ++label) {
+    const size_t n = counts.frames[static_cast<size_t>(label)];
+    counts.recognised_frames += n;
+    if (n > (counts.recognised_majority ? counts.frames[static_cast<size_t>(counts.recognised_majority)] : 0))
+      counts.recognised_majority = label;
+  }
   return counts;
 }
 

@@ -222,13 +222,16 @@ int HysteresisFrames(double seconds, double fps);
 // for one) is away from 0: no expression is shown, whatever the head or the eyeballs do.
 bool IsNeutralFrame(const FapFrame& frame, const Recognizer& recognizer);
 
-// Per-frame labels counted over the frames that are not neutral (the labelled real tracks are
-// judged this way). majority: the most frequent label there, "none" included (ties: the lower
-// label); kNone with 0 frames when every frame is neutral.
+// Per-frame labels counted over the frames that are not neutral. majority: the most frequent
+// label there, "none" included (ties: the lower label); kNone with 0 frames when every frame is
+// neutral. recognised_majority: the most frequent archetype among the frames that got one (how
+// `fba bench --recognition` judges the labelled real tracks); kNone when none did.
 struct LabelCounts {
   std::array<size_t, kNumArchetypes + 1> frames{};  // [0] none, [1..6] the archetypes
   size_t expressive_frames = 0;
   int majority = kNone;
+  size_t recognised_frames = 0;  // expressive frames with an archetype's label
+  int recognised_majority = kNone;
 };
 LabelCounts CountLabels(const FapTrack& track, const TrackRecognition& recognition, const Recognizer& recognizer);
 

@@ -19,8 +19,6 @@ struct CorpusFile {
   std::string name;      // relative path
   int expected = -1;     // -1: the name gives no archetype
   syn::LabelCounts counts;
-  int recognised_majority = syn::kNone;  // among frames with a label
-  size_t recognised_frames = 0;
 };
 
 // An archetype named by the file: a token of its stem equal to an archetype's name, or its first
@@ -58,12 +56,6 @@ Result<std::vector<CorpusFile>> RunCorpus(const std::string& dir, const syn::Rec
     file.name = path.parent_path().filename().string() + "/" + path.filename().string();
     file.expected = ExpectedFromName(path);
     file.counts = syn::CountLabels(read.track, recognition, recognizer);
-    for (int label = 1; label <= syn::kNumArchetypes; ++label) {
-      const size_t n = file.counts.frames[static_cast<size_t>(label)];
-      file.recognised_frames += n;
-      if (n > (file.recognised_majority ? file.counts.frames[static_cast<size_t>(file.recognised_majority)] : 0))
-        file.recognised_majority = label;
-    }
     files.push_back(file);
   }
   return files;
@@ -83,15 +75,15 @@ Status AppendCorpusTables(const std::string& dir, const syn::WordTable& words, c
               "): the majority among the recognised frames of those showing an expression\n";
     for (const CorpusFile& f : files) {
       const std::string expected = f.expected > 0 ? std::string(ExpressionName(f.expected)) : "-";
-      const std::string majority(syn::LabelName(f.recognised_majority));
+      const std::string majority(syn::LabelName(f.counts.recognised_majority));
       row("corpus", set, "", f.name, "expected", expected);
       row("corpus", set, "", f.name, "majority_recognised", majority);
       row("corpus", set, "", f.name, "majority_with_none", std::string(syn::LabelName(f.counts.majority)));
       row("corpus", set, "", f.name, "expressive_frames", std::to_string(f.counts.expressive_frames));
-      if (f.expected > 0) row("corpus", set, "", f.name, "right", f.recognised_majority == f.expected ? "1" : "0");
+      if (f.expected > 0) row("corpus", set, "", f.name, "right", f.counts.recognised_majority == f.expected ? "1" : "0");
       char line[200];
       std::snprintf(line, sizeof line, "  %-24s expected %-9s majority %-9s (%zu of %zu frames recognised)  ",
-                    f.name.c_str(), expected.c_str(), majority.c_str(), f.recognised_frames,
+                    f.name.c_str(), expected.c_str(), majority.c_str(), f.counts.recognised_frames,
                     f.counts.expressive_frames);
       report += line;
       for (int label = 0; label <= syn::kNumArchetypes; ++label) {

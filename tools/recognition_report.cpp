@@ -92,10 +92,17 @@ std::string RecognitionSummary(const std::string& source, const FapTrack& track,
     out += "  " + std::string(syn::LabelName(l)) + " " + std::to_string(counts.frames[static_cast<size_t>(l)]);
   }
   out += "\n";
-  if (counts.expressive_frames > 0)
+  if (counts.expressive_frames > 0) {
     out += "majority label: " + std::string(syn::LabelName(counts.majority)) + " (" +
            std::to_string(counts.frames[static_cast<size_t>(counts.majority)]) + " of " +
-           std::to_string(counts.expressive_frames) + " expressive frames)\n";
+           std::to_string(counts.expressive_frames) + " expressive frames)";
+    // How the benchmark judges a labelled file: among the frames some profile was recognised on.
+    if (counts.majority == syn::kNone && counts.recognised_majority != syn::kNone)
+      out += "; among the " + std::to_string(counts.recognised_frames) +
+             " recognised: " + std::string(syn::LabelName(counts.recognised_majority)) + " (" +
+             std::to_string(counts.frames[static_cast<size_t>(counts.recognised_majority)]) + ")";
+    out += "\n";
+  }
   else
     out += "majority label: none (every frame is neutral)\n";
 

@@ -130,6 +130,9 @@ TEST(CliRecognize, TheNeutralHypothesisCallsNoiseNone) {
   }
   EXPECT_LT(none_off, table_off->rows.size());  // noise alone looks like an expression on some frames
   EXPECT_GT(none_on, none_off);
+  // Mostly none: the summary also names the majority among the recognised frames.
+  EXPECT_NE(without.out.find("majority label: none ("), std::string::npos) << without.out;
+  EXPECT_NE(without.out.find(" recognised: "), std::string::npos) << without.out;
 }
 
 TEST(CliRecognize, BadInputFailsWithOneLine) {

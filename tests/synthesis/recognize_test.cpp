@@ -318,6 +318,15 @@ TEST(Labels, CountsOverExpressiveFramesOnly) {
   EXPECT_EQ(counts.expressive_frames, 2u);
   EXPECT_EQ(counts.frames[kAnger], 2u);
   EXPECT_EQ(counts.majority, kAnger);
+  EXPECT_EQ(counts.recognised_majority, kAnger);
+  EXPECT_EQ(counts.recognised_frames, 2u);
+  // Three expressive frames no profile fits: none is the majority, anger the recognised one.
+  for (int i = 0; i < 3; ++i) track.frames.push_back(FrameOf({{31, 900}, {32, -900}}));
+  const LabelCounts mostly_none = CountLabels(track, RecognizeTrack(track, recognizer), recognizer);
+  EXPECT_EQ(mostly_none.expressive_frames, 5u);
+  EXPECT_EQ(mostly_none.majority, kNone);
+  EXPECT_EQ(mostly_none.recognised_majority, kAnger);
+  EXPECT_EQ(mostly_none.recognised_frames, 2u);
   EXPECT_EQ(LabelName(kNone), "none");
   EXPECT_EQ(LabelName(kAnger), "anger");
 }
