@@ -61,5 +61,6 @@ void Warn(const std::vector<std::string>& messages);
 void SetWarningCategory(PyObject* category);
 
 void BindTrack(py::module_& m);
+void BindRecognize(py::module_& m);  // fba.recognize (py_recognize.cpp)
 
 }  // namespace fba::python
