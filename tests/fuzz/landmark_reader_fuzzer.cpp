@@ -1,9 +1,11 @@
 // Fuzz target: the landmark CSV readers and the analysis behind them. Any bytes must give a
 // track or a clean error; a track that was read must analyse (or fail cleanly) with both
 // methods, into finite values.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
 #include "fba/analysis/analyze.h"
@@ -35,6 +37,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const auto& values : result->values)
         for (double v : values)
           if (!std::isfinite(v)) std::abort();
+    }
+    // A neutral averaged over the track's first frames (as numbered): a track or a clean error.
+    if (!track->frames.empty()) {
+      fba::analysis::AnalysisOptions options;
+      options.model = &model;
+      options.neutral_frame = track->frames.front().frame_number;
+      options.neutral_last_frame = track->frames[std::min<size_t>(track->frames.size(), 3) - 1].frame_number;
+      const auto result = fba::analysis::AnalyzeTrack(*track, options);
+      if (!result.ok()) {
+        const std::string& m = result.status().message();
+        if (m.empty() || m.find('\n') != std::string::npos) std::abort();
+      } else {
+        if (result->neutral.measured_frames < 1) std::abort();
+        for (const auto& values : result->values)
+          for (double v : values)
+            if (!std::isfinite(v)) std::abort();
+      }
     }
   }
   return 0;
