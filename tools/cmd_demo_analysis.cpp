@@ -3,6 +3,7 @@
 // recognised, and what Figure 1 sends (the recognised profile where one is recognised, the
 // estimate elsewhere) is encoded, decoded and rendered beside the estimate.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -46,12 +47,16 @@ struct Measured {
 
 // The built-in mixed timeline, its feature points posed on the default face as `fba render
 // --points-out` poses them (every feature point, 3-D model units) with Gaussian landmark noise,
-// then analysed by the model fit with frame 0 (neutral) as the neutral reference.
+// then analysed by the model fit against the mean of the neutral frames before the first
+// keyframe (`fba analyze --neutral 0-N`).
 Measured SynthesisedAndMeasured() {
   syn::SynthOptions synth;
   synth.seed = kMeasuredSeed;
   synth.track_name = "fba demo --analysis: mixed timeline";
-  const FapTrack truth = ValueOrThrow(syn::SynthesizeTimeline(syn::DefaultMixedTimeline(), synth));
+  const syn::Timeline timeline = syn::DefaultMixedTimeline();
+  const FapTrack truth = ValueOrThrow(syn::SynthesizeTimeline(timeline, synth));
+  // The frames strictly before the first keyframe's onset are neutral.
+  const auto lead_in = static_cast<int64_t>(std::ceil(timeline.keys.front().time * synth.fps - 1e-9));
   const render::FaceModel model = render::DefaultFace();
   bench::LoopCondition condition;
   condition.points = "model";
@@ -60,15 +65,16 @@ Measured SynthesisedAndMeasured() {
   const analysis::PointTrack points = bench::PointsOf(truth, model, condition, kMeasuredSeed);
   analysis::AnalysisOptions options;
   options.neutral_frame = 0;
+  if (lead_in > 1) options.neutral_last_frame = lead_in - 1;
   options.model = &model;
   options.fap_limits = ProfileFapLimits();  // as fba analyze does by default
   analysis::AnalysisResult result = ValueOrThrow(analysis::AnalyzeTrack(points, options));
   if (auto warning = LimitWarning(points.source, result, options.fap_limits)) result.warnings.push_back(std::move(*warning));
-  char line[200];
+  char line[320];
   std::snprintf(line, sizeof line,
                 "the built-in mixed timeline (seed %llu), its feature points posed on the default face with %.1f px "
-                "of landmark noise (512x512), fit",
-                static_cast<unsigned long long>(kMeasuredSeed), kMeasuredNoisePx);
+                "of landmark noise (512x512), fit; neutral %s",
+                static_cast<unsigned long long>(kMeasuredSeed), kMeasuredNoisePx, result.neutral.rule.c_str());
   const syn::FapNoise noise = AnalysedTrackNoise(result);
   return {line, std::move(result.track), std::move(result.warnings), noise};
 }
