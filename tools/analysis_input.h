@@ -45,12 +45,6 @@ synthesis::FapNoise AnalysedTrackNoise(const analysis::AnalysisResult& result);
 // synthesis profiles allow (tools/profile_limits.h), with LimitWarning's line among the warnings.
 AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& args);
 
-// One line naming the file, how many values of which FAPs the limits changed, how far the raw
-// estimates went and the range they were limited to, and that --no-clamp keeps them; nullopt
-// when nothing was limited.
-std::optional<std::string> LimitWarning(const std::string& file, const analysis::AnalysisResult& result,
-                                        const analysis::FapLimits& limits);
-
 // True when a path names a landmark CSV (by its extension .csv, any case): the inputs `fba
 // recognize` hands to the analysis first.
 bool IsLandmarkCsvPath(const std::string& path);

@@ -49,9 +49,10 @@ if(NOT pybind11_FOUND)
 endif()
 
 # NO_EXTRAS: no LTO (a slow serial link for nothing measurable here) and no stripping.
-pybind11_add_module(fba_python MODULE NO_EXTRAS module.cpp py_track.cpp py_recognize.cpp)
+pybind11_add_module(fba_python MODULE NO_EXTRAS module.cpp py_track.cpp py_recognize.cpp py_analyze.cpp
+                    ${PROJECT_SOURCE_DIR}/tools/profile_limits.cpp)
 set_target_properties(fba_python PROPERTIES OUTPUT_NAME fba LIBRARY_OUTPUT_DIRECTORY ${FBA_PYTHON_MODULE_DIR})
-target_link_libraries(fba_python PRIVATE fba_core fba_codec fba_synthesis fba_render)
+target_link_libraries(fba_python PRIVATE fba_core fba_codec fba_synthesis fba_render fba_analysis)
 target_compile_definitions(fba_python PRIVATE FBA_VERSION="${PROJECT_VERSION}")
 message(STATUS "Python module: building fba for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, numpy ${Python3_NumPy_VERSION})")
 

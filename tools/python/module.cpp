@@ -280,6 +280,7 @@ Python warnings of category fba.FbaWarning.
 
   BindTrack(m);
   BindRecognize(m);
+  BindAnalyze(m);
 
   m.def("read_fap", &ReadFap, py::arg("path"), py::kw_only(), py::arg("headerless_fps") = 25.0, R"doc(
 Reads a .fap file: the tolerant reader of `fba info` / `fba encode` (versions 2.0-2.2, comments,

@@ -62,5 +62,6 @@ void SetWarningCategory(PyObject* category);
 
 void BindTrack(py::module_& m);
 void BindRecognize(py::module_& m);  // fba.recognize (py_recognize.cpp)
+void BindAnalyze(py::module_& m);    // fba.analyze (py_analyze.cpp)
 
 }  // namespace fba::python
