@@ -99,7 +99,6 @@ inline constexpr size_t kMinNoisePairs = 8;
 // 0: the values are as given (a .fap file).
 FapNoise EstimateFapNoise(const FapTrack& track, double reference_frames = 0);
 
-
 // How one profile matches one frame.
 struct ProfileMatch {
   double degree = 0;      // product of the memberships at `activation`

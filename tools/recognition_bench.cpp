@@ -37,6 +37,7 @@ namespace syn = fba::synthesis;
 // The closed-loop track: neutral, a 0.4 s onset from 0.6 s, a 1.2 s apex, a 0.4 s offset, neutral
 // again until 3 s (75 frames at 25 fps: 15 neutral, 31 apex, 9 neutral, the rest on the ramps).
 constexpr double kKeyTime = 0.6, kRamp = 0.4, kApex = 1.2, kTrackSeconds = 3.0, kFps = 25;
+static_assert(kLeadInFrames == static_cast<int>(kKeyTime * kFps), "the neutral lead-in is the frames before the onset");
 constexpr std::array<double, 6> kScaledActivations = {2, 3, 4, 5, 6, 7};
 // Candidate thresholds of the calibration table: a 1-2-5 series.
 constexpr std::array<double, 10> kThresholds = {0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 0.9};
