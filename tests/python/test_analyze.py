@@ -58,3 +58,18 @@ def test_analyze_refuses_bad_input(points_csv, tmp_path):
     bad.write_text("frame,point,x,y\n0,3.5,1,2\n0,3.6,x,2\n")
     with pytest.raises(ValueError, match="bad.csv:3"):
         fba.analyze(bad)
+
+
+def test_recognize_of_an_analysed_track_gives_the_cli_report(points_csv, tmp_path):
+    import csv
+    report = tmp_path / "report.csv"
+    run_cli("recognize", points_csv, "--neutral", "0-2", "--report", report)
+    with open(report, newline="") as f:
+        rows = list(csv.DictReader(f))
+    r = fba.recognize(fba.analyze(points_csv, neutral=(0, 2)), reference_frames=3)
+    assert [row["label"] for row in rows] == r["label"]
+    for i, row in enumerate(rows):
+        if row["neutral"]:
+            assert r["neutral"][i] == pytest.approx(float(row["neutral"]), abs=5e-5)
+    with pytest.raises(ValueError, match="reference_frames"):
+        fba.recognize(fba.analyze(points_csv, neutral=0), reference_frames=-1)

@@ -40,7 +40,10 @@ py::object CandidateOrNone(const syn::Recognizer& recognizer, int candidate) {
 py::dict Recognize(const PyTrack& track, std::optional<double> threshold,
                    const std::vector<std::filesystem::path>& profile_files,
                    const std::vector<std::filesystem::path>& word_files, const std::string& lower_lip,
-                   const std::string& angles, bool wheel_blends, bool neutral_hypothesis, double hysteresis) {
+                   const std::string& angles, bool wheel_blends, bool neutral_hypothesis, double hysteresis,
+                   double reference_frames) {
+  if (!(reference_frames >= 0 && reference_frames <= 1e9))
+    throw py::value_error("reference_frames: expected 0 (values as given) or the neutral reference's frame count");
   if (lower_lip != "printed" && lower_lip != "physical")
     throw py::value_error("lower_lip: expected 'printed' or 'physical', got '" + lower_lip + "'");
   if (angles != "whissell" && angles != "grid")
@@ -58,7 +61,9 @@ py::dict Recognize(const PyTrack& track, std::optional<double> threshold,
   options.angles = angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
   const syn::Recognizer recognizer = ValueOrRaise(syn::Recognizer::Create(profiles, words, options));
   const FapTrack fap = ToFapTrack(track);
-  const syn::TrackRecognition recognition = syn::RecognizeTrack(fap, recognizer);
+  // As `fba recognize`: the noise from the track, plus an analysed track's neutral reference.
+  const syn::FapNoise noise = syn::EstimateFapNoise(fap, reference_frames);
+  const syn::TrackRecognition recognition = syn::RecognizeTrack(fap, recognizer, neutral_hypothesis ? &noise : nullptr);
 
   const auto n = static_cast<py::ssize_t>(recognition.frames.size());
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
@@ -115,7 +120,7 @@ void BindRecognize(py::module_& m) {
         py::arg("profiles") = std::vector<std::filesystem::path>{},
         py::arg("words") = std::vector<std::filesystem::path>{}, py::arg("lower_lip") = "printed",
         py::arg("angles") = "whissell", py::arg("wheel_blends") = true, py::arg("neutral_hypothesis") = true,
-        py::arg("hysteresis") = 0.1, R"doc(
+        py::arg("hysteresis") = 0.1, py::arg("reference_frames") = 0.0, R"doc(
 Recognises the expression of every frame: the synthesis profiles, inverted (synthesis/README.md
 section 7), as `fba recognize IN.fap --report` does with the same options. Returns a dict:
   label         per frame: 'none' or the archetype (list of str)
@@ -130,7 +135,10 @@ section 7), as `fba recognize IN.fap --report` does with the same options. Retur
   segments      list of dicts: first, last (frame indices), label, belief, activation, word, profile
   threshold     the belief threshold used
 threshold (0..1, default 0.5), profile and word files (lists of paths), lower_lip, angles,
-wheel_blends, neutral_hypothesis and hysteresis (seconds) are the CLI's options. A bad value raises
+wheel_blends, neutral_hypothesis and hysteresis (seconds) are the CLI's options. reference_frames:
+for a track from fba.analyze, the frames its neutral reference averages (1 for a frame, n for
+neutral=(first, last), 0 for 'template'); the neutral hypothesis then adds that reference's noise,
+as `fba recognize IN.csv` does; 0 (the default) for a track whose values are as given. A bad value raises
 ValueError, a file that cannot be read OSError, a malformed file ValueError ("file:line: ...").
 )doc");
 }
