@@ -4,6 +4,7 @@
 // (value = f(seed, stream, index)), any sample can be computed on its own, in any order.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace fba::synthesis {
@@ -23,6 +24,14 @@ constexpr uint64_t RandomBits(uint64_t seed, uint64_t stream, uint64_t index) {
 // Uniform in [0, 1) with 53 random bits (exact in IEEE double, so identical on every platform).
 constexpr double RandomUnit(uint64_t seed, uint64_t stream, uint64_t index) {
   return static_cast<double>(RandomBits(seed, stream, index) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// A standard normal deviate for (seed, stream, index), by Box-Muller from the uniforms at 2 index
+// and 2 index + 1: the same on every platform up to the last bits of log / cos.
+inline double RandomGaussian(uint64_t seed, uint64_t stream, uint64_t index) {
+  const double u1 = RandomUnit(seed, stream, 2 * index);
+  const double u2 = RandomUnit(seed, stream, 2 * index + 1);
+  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
 }
 
 }  // namespace fba::synthesis

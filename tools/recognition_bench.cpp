@@ -122,13 +122,6 @@ double PixelsOf(const FapUnitPixels& px, FapUnit unit) {
   }
 }
 
-// A standard normal deviate, the same for every noise level (so the levels differ only in scale).
-double Gaussian(uint64_t seed, uint64_t stream, uint64_t index) {
-  const double u1 = syn::RandomUnit(seed, stream, 2 * index);
-  const double u2 = syn::RandomUnit(seed, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
-}
-
 // How landmark noise reaches the FAPs when they are measured as the seed's Table 2 does
 // (analysis.md §1): each feature f1..f14 is one distance between two landmarks, so it carries
 // sqrt(2) sigma pixels of noise, and the split features share theirs: both lids of an eye are
@@ -224,7 +217,7 @@ FapTrack WithFapUnitNoise(const ClosedLoop& loop, const FapTrack& truth, size_t 
       const double clean = truth.frames[i].has(fap) ? truth.frames[i].value(fap) : 0.0;
       const auto feature = static_cast<uint64_t>(loop.feature[static_cast<size_t>(fap - 1)]);
       const uint64_t stream = kNoiseStream ^ (static_cast<uint64_t>(index) << 8 | feature);
-      const double noise = noise_px * loop.sigma_per_px[static_cast<size_t>(fap - 1)] * Gaussian(seed, stream, i);
+      const double noise = noise_px * loop.sigma_per_px[static_cast<size_t>(fap - 1)] * syn::RandomGaussian(seed, stream, i);
       frame.values[static_cast<size_t>(fap - 1)] = static_cast<int32_t>(std::floor(clean + noise + 0.5));
     }
   }

@@ -27,10 +27,7 @@ const render::FaceModel& Model() {
 // 1 px of the benchmark's 512x512 render, in model units (tools/data: 200.5 px per unit).
 constexpr double kOnePixel = 1 / 200.5;
 
-double Gaussian(uint64_t stream, uint64_t index) {
-  const double u1 = synthesis::RandomUnit(11, stream, 2 * index), u2 = synthesis::RandomUnit(11, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * 3.14159265358979323846 * u2);
-}
+double Gaussian(uint64_t stream, uint64_t index) { return synthesis::RandomGaussian(11, stream, index); }
 
 // Frame 0 neutral, then `frames` frames of `expression`, as the model's feature points with
 // Gaussian noise of `sigma` model units per coordinate (3-D).

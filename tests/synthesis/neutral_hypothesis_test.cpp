@@ -10,12 +10,7 @@
 namespace fba::synthesis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double Gaussian(uint64_t stream, uint64_t index) {
-  const double u1 = RandomUnit(7, stream, 2 * index), u2 = RandomUnit(7, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * kPi * u2);
-}
+double Gaussian(uint64_t stream, uint64_t index) { return RandomGaussian(7, stream, index); }
 
 // FAP 31 holds `level` plus white noise of `sigma`, FAP 19 a slow ramp without noise; FAP 33 is
 // carried on the first `few` frames only.

@@ -34,14 +34,6 @@ constexpr uint64_t kRotationStream = 0x726f74;  // "rot"
 constexpr uint64_t kNoiseStream = 0x6e6f6973;   // "nois"
 constexpr double kRotationKnotSeconds = 0.5;
 
-// A Gaussian sample from the counter-based generator (Box-Muller), the same on every platform
-// up to the last bits of log / cos.
-double Gaussian(uint64_t seed, uint64_t stream, uint64_t index) {
-  const double u1 = syn::RandomUnit(seed, stream, 2 * index);
-  const double u2 = syn::RandomUnit(seed, stream, 2 * index + 1);
-  return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * kPi * u2);
-}
-
 std::string Fixed(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.3f", v);
@@ -113,9 +105,9 @@ an::PointTrack PointsOf(const PosedTrack& posed, const LoopCondition& c, uint64_
       Vec3 p = c.dims == 3 ? posed.model_units[f][i] : posed.pixels[f][i];
       const uint64_t index = (f * 128 + i) * 3;
       if (sigma > 0) {
-        p.x += sigma * Gaussian(noise_seed, kNoiseStream, index);
-        p.y += sigma * Gaussian(noise_seed, kNoiseStream, index + 1);
-        if (c.dims == 3) p.z += sigma * Gaussian(noise_seed, kNoiseStream, index + 2);
+        p.x += sigma * syn::RandomGaussian(noise_seed, kNoiseStream, index);
+        p.y += sigma * syn::RandomGaussian(noise_seed, kNoiseStream, index + 1);
+        if (c.dims == 3) p.z += sigma * syn::RandomGaussian(noise_seed, kNoiseStream, index + 2);
       }
       frame.points.set(id, p);
     }
