@@ -421,8 +421,7 @@ TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recogni
   result.fps = track.fps;
   result.threshold = recognizer.options().threshold;
   result.frames.reserve(track.frames.size());
-  if (noise) result.noise = *noise;
-  else if (recognizer.options().neutral_hypothesis) result.noise = EstimateFapNoise(track);
+  if (recognizer.options().neutral_hypothesis) result.noise = noise ? *noise : EstimateFapNoise(track);
   const FapNoise* used = result.noise ? &*result.noise : nullptr;
   for (const FapFrame& frame : track.frames) result.frames.push_back(recognizer.Recognize(frame, used));
   result.segments =

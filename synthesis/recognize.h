@@ -203,9 +203,9 @@ class Recognizer {
   std::array<std::vector<std::pair<double, int>>, kNumArchetypes + 1> category_words_;
 };
 
-// Every frame, then the segments (hysteresis from the recognizer's options). The neutral
-// hypothesis uses `noise`, or with options().neutral_hypothesis and no `noise`,
-// EstimateFapNoise(track).
+// Every frame, then the segments (hysteresis from the recognizer's options). With
+// options().neutral_hypothesis, the neutral hypothesis uses `noise`, or without one
+// EstimateFapNoise(track); otherwise it is not tested, whatever `noise` says.
 TrackRecognition RecognizeTrack(const FapTrack& track, const Recognizer& recognizer, const FapNoise* noise = nullptr);
 
 // Groups per-frame labels into segments: a label different from the current segment's starts a

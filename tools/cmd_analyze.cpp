@@ -114,8 +114,7 @@ Sending ComposeSent(const AnalyzeArgs& args, const an::AnalysisResult& result) {
   }
   out.recognizer.emplace(BuildRecognizer(args.recognizer));
   const synthesis::FapNoise noise = AnalysedTrackNoise(result);
-  out.recognition =
-      synthesis::RecognizeTrack(estimate, *out.recognizer, out.recognizer->options().neutral_hypothesis ? &noise : nullptr);
+  out.recognition = synthesis::RecognizeTrack(estimate, *out.recognizer, &noise);
   synthesis::SendOptions options;
   options.mode = mode;
   out.sent = ValueOrThrow(synthesis::ComposeSentTrack(estimate, out.recognition, *out.recognizer, options));

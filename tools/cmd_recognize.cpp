@@ -33,11 +33,12 @@ struct RecognizeArgs {
 };
 
 // The track to recognise: a .fap as it is, a landmark CSV through the feature-point analysis;
-// and the noise of its values for the neutral hypothesis (an analysed track's values are
-// differences from its neutral reference, whose own noise the track's frames cannot show).
+// for an analysed track also the noise of its values for the neutral hypothesis (they are
+// differences from its neutral reference, whose own noise the track's frames cannot show; a
+// .fap's noise RecognizeTrack estimates from the track alone).
 struct InputTrackNoise {
   FapTrack track;
-  syn::FapNoise noise;
+  std::optional<syn::FapNoise> noise;
 };
 
 InputTrackNoise InputTrack(const RecognizeArgs& args, std::ostream& out) {
@@ -56,8 +57,7 @@ InputTrackNoise InputTrack(const RecognizeArgs& args, std::ostream& out) {
   read_options.headerless_fps = args.fps;
   FapReadResult read = ValueOrThrow(ReadFapText(ValueOrThrow(ReadWholeFile(args.input)), read_options));
   PrintWarnings(std::cerr, read.warnings);
-  syn::FapNoise noise = syn::EstimateFapNoise(read.track);
-  return {std::move(read.track), noise};
+  return {std::move(read.track), std::nullopt};
 }
 
 void RunRecognize(const RecognizeArgs& args) {
@@ -67,7 +67,7 @@ void RunRecognize(const RecognizeArgs& args) {
   const InputTrackNoise input = InputTrack(args, out);
   const FapTrack& track = input.track;
   const syn::TrackRecognition recognition =
-      syn::RecognizeTrack(track, recognizer, recognizer.options().neutral_hypothesis ? &input.noise : nullptr);
+      syn::RecognizeTrack(track, recognizer, input.noise ? &*input.noise : nullptr);
 
   std::optional<FapTrack> sent;
   if (!args.send.empty()) {

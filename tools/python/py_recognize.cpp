@@ -63,7 +63,7 @@ py::dict Recognize(const PyTrack& track, std::optional<double> threshold,
   const FapTrack fap = ToFapTrack(track);
   // As `fba recognize`: the noise from the track, plus an analysed track's neutral reference.
   const syn::FapNoise noise = syn::EstimateFapNoise(fap, reference_frames);
-  const syn::TrackRecognition recognition = syn::RecognizeTrack(fap, recognizer, neutral_hypothesis ? &noise : nullptr);
+  const syn::TrackRecognition recognition = syn::RecognizeTrack(fap, recognizer, &noise);
 
   const auto n = static_cast<py::ssize_t>(recognition.frames.size());
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
