@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <exception>
 
 #include "fba/fap_table.h"
 #include "tools/commands.h"
-#include "tools/profile_limits.h"
 
 namespace fba::cli {
 namespace {
@@ -77,26 +75,18 @@ an::LandmarkReadOptions LandmarkOptionsOf(const AnalysisArgs& args) {
 }
 
 AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& args) {
-  AnalysedFile out{ValueOrThrow(render::LoadModel(args.model)), {}, {}};
-  an::AnalysisOptions options;
-  options.method = args.method == "table2" ? an::Method::kTable2 : an::Method::kFit;
-  options.fps = args.fps;
-  options.smooth_seconds = args.smooth;
-  options.symmetry_stddev = args.symmetry;
-  if (!args.no_clamp) options.fap_limits = ProfileFapLimits();
-  options.model = &out.model;
-  ParseNeutral(args.neutral, options);
-  out.points = ValueOrThrow(an::ReadLandmarkFile(path, LandmarkOptionsOf(args)));
-  std::optional<an::PointTrack> neutral_points;
-  if (!args.neutral_file.empty()) {
-    if (!args.neutral.empty()) throw CliError("give --neutral or --neutral-file, not both");
-    neutral_points = ValueOrThrow(an::ReadLandmarkFile(args.neutral_file, LandmarkOptionsOf(args)));
-    options.neutral_track = &*neutral_points;
-  }
-  out.result = ValueOrThrow(an::AnalyzeTrack(out.points, options));
-  if (auto warning = LimitWarning(out.points.source, out.result, options.fap_limits))
-    out.result.warnings.push_back(std::move(*warning));
-  return out;
+  if (!args.neutral_file.empty() && !args.neutral.empty()) throw CliError("give --neutral or --neutral-file, not both");
+  LandmarkAnalysisRequest request;
+  request.options.method = args.method == "table2" ? an::Method::kTable2 : an::Method::kFit;
+  request.options.fps = args.fps;
+  request.options.smooth_seconds = args.smooth;
+  request.options.symmetry_stddev = args.symmetry;
+  ParseNeutral(args.neutral, request.options);
+  request.read = LandmarkOptionsOf(args);
+  request.model = args.model;
+  request.neutral_file = args.neutral_file;
+  request.clamp = !args.no_clamp;
+  return ValueOrThrow(AnalyseLandmarks(path, std::move(request)));
 }
 
 bool IsLandmarkCsvPath(const std::string& path) {

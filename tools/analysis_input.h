@@ -13,6 +13,7 @@
 #include "fba/analysis/point_track.h"
 #include "fba/render/face_model.h"
 #include "synthesis/recognize.h"
+#include "tools/landmark_analysis.h"
 
 namespace fba::cli {
 
@@ -30,18 +31,12 @@ void AddAnalysisOptions(CLI::App* cmd, AnalysisArgs& args, bool with_fps);
 
 analysis::LandmarkReadOptions LandmarkOptionsOf(const AnalysisArgs& args);
 
-struct AnalysedFile {
-  render::FaceModel model;
-  analysis::PointTrack points;
-  analysis::AnalysisResult result;
-};
-
 // The noise of an analysed track's values, for the recognizer's neutral hypothesis: estimated
 // from the track, plus its neutral reference's (synthesis::EstimateFapNoise).
 synthesis::FapNoise AnalysedTrackNoise(const analysis::AnalysisResult& result);
 
-// Reads the landmark file and estimates its FAP track; throws CliError with the reader's or the
-// analysis' one-line message. Unless args.no_clamp, the estimates are limited to the ranges the
+// Reads the landmark file and estimates its FAP track (AnalyseLandmarks, tools/landmark_analysis.h);
+// throws CliError with the reader's or the analysis' one-line message. Unless args.no_clamp, the estimates are limited to the ranges the
 // synthesis profiles allow (tools/profile_limits.h), with LimitWarning's line among the warnings.
 AnalysedFile AnalyseLandmarkFile(const std::string& path, const AnalysisArgs& args);
 

@@ -1,8 +1,5 @@
 #include "tools/recognizer_options.h"
 
-#include "fba/file_io.h"
-#include "synthesis/profile.h"
-#include "synthesis/text_lines.h"
 #include "tools/commands.h"
 #include "tools/track_summary.h"
 
@@ -30,21 +27,6 @@ void AddRecognizerOptions(CLI::App* cmd, RecognizerArgs& args) {
                 "profile, given the noise estimated from the track, is 'none' (synthesis/README.md)");
 }
 
-syn::Recognizer BuildRecognizer(const RecognizerArgs& args) {
-  syn::ProfileSet profiles(args.lower_lip == "physical" ? syn::LowerLipReading::kPhysical
-                                                       : syn::LowerLipReading::kAsPrinted);
-  syn::WordTable words;
-  for (const std::string& path : args.profile_files)
-    ThrowIfError(profiles.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
-  for (const std::string& path : args.word_files)
-    ThrowIfError(words.LoadText(ValueOrThrow(ReadWholeFile(path, syn::kMaxTextBytes + 1)), path));
-  syn::RecognizerOptions options;
-  if (args.threshold) options.threshold = *args.threshold;
-  options.hysteresis_seconds = args.hysteresis;
-  options.wheel_blends = !args.no_wheel_blends;
-  options.neutral_hypothesis = !args.no_neutral_hypothesis;
-  options.angles = args.angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
-  return ValueOrThrow(syn::Recognizer::Create(profiles, words, options));
-}
+syn::Recognizer BuildRecognizer(const RecognizerArgs& args) { return ValueOrThrow(MakeRecognizer(args)); }
 
 }  // namespace fba::cli

@@ -50,7 +50,8 @@ endif()
 
 # NO_EXTRAS: no LTO (a slow serial link for nothing measurable here) and no stripping.
 pybind11_add_module(fba_python MODULE NO_EXTRAS module.cpp py_track.cpp py_recognize.cpp py_analyze.cpp
-                    ${PROJECT_SOURCE_DIR}/tools/profile_limits.cpp)
+                    ${PROJECT_SOURCE_DIR}/tools/profile_limits.cpp ${PROJECT_SOURCE_DIR}/tools/recognizer_build.cpp
+                    ${PROJECT_SOURCE_DIR}/tools/landmark_analysis.cpp)
 set_target_properties(fba_python PROPERTIES OUTPUT_NAME fba LIBRARY_OUTPUT_DIRECTORY ${FBA_PYTHON_MODULE_DIR})
 target_link_libraries(fba_python PRIVATE fba_core fba_codec fba_synthesis fba_render fba_analysis)
 target_compile_definitions(fba_python PRIVATE FBA_VERSION="${PROJECT_VERSION}")

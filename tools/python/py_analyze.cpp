@@ -13,8 +13,7 @@
 
 #include "fba/analysis/analyze.h"
 #include "fba/analysis/landmark_csv.h"
-#include "fba/render/face_model.h"
-#include "tools/profile_limits.h"
+#include "tools/landmark_analysis.h"
 #include "tools/python/py_track.h"
 
 namespace fba::python {
@@ -53,26 +52,18 @@ PyTrack Analyze(const std::filesystem::path& path, const std::string& method, co
   if (!(smooth >= 0 && smooth <= 60)) throw py::value_error("smooth: expected 0..60 seconds");
   if (!(symmetry >= 0 && symmetry <= 1e6)) throw py::value_error("symmetry: expected 0..1e6 FAP units");
   if (neutral && neutral_file) throw py::value_error("give neutral= or neutral_file=, not both");
-  const render::FaceModel face = ValueOrRaise(render::LoadModel(model));
-  an::AnalysisOptions options;
-  options.method = method == "table2" ? an::Method::kTable2 : an::Method::kFit;
-  options.fps = fps;
-  options.smooth_seconds = smooth;
-  options.symmetry_stddev = symmetry;
-  if (clamp) options.fap_limits = cli::ProfileFapLimits();
-  options.model = &face;
-  SetNeutral(neutral, options);
-  an::LandmarkReadOptions read;
-  read.format = *landmark_format;
-  read.use_2d = two_d;
-  const an::PointTrack points = ValueOrRaise(an::ReadLandmarkFile(path.string(), read));  // its warnings: the result's
-  std::optional<an::PointTrack> neutral_points;
-  if (neutral_file) {
-    neutral_points = ValueOrRaise(an::ReadLandmarkFile(neutral_file->string(), read));
-    options.neutral_track = &*neutral_points;
-  }
-  an::AnalysisResult result = ValueOrRaise(an::AnalyzeTrack(points, options));
-  if (auto warning = cli::LimitWarning(points.source, result, options.fap_limits)) result.warnings.push_back(*warning);
+  cli::LandmarkAnalysisRequest request;
+  request.options.method = method == "table2" ? an::Method::kTable2 : an::Method::kFit;
+  request.options.fps = fps;
+  request.options.smooth_seconds = smooth;
+  request.options.symmetry_stddev = symmetry;
+  SetNeutral(neutral, request.options);
+  request.read.format = *landmark_format;
+  request.read.use_2d = two_d;
+  request.model = model;
+  if (neutral_file) request.neutral_file = neutral_file->string();
+  request.clamp = clamp;
+  const an::AnalysisResult result = ValueOrRaise(cli::AnalyseLandmarks(path.string(), std::move(request))).result;
   Warn(result.warnings);
   return FromFapTrack(result.track);
 }

@@ -13,19 +13,14 @@
 #include <vector>
 
 #include "fba/fap_table.h"
-#include "fba/file_io.h"
 #include "synthesis/recognize.h"
-#include "synthesis/text_lines.h"
 #include "tools/python/py_track.h"
+#include "tools/recognizer_build.h"
 
 namespace fba::python {
 namespace {
 
 namespace syn = fba::synthesis;
-
-std::string TextOf(const std::filesystem::path& path) {
-  return ValueOrRaise(ReadWholeFile(path.string(), syn::kMaxTextBytes + 1));
-}
 
 py::object WordOrNone(const syn::Recognizer& recognizer, int word) {
   if (word < 0) return py::none();
@@ -48,18 +43,16 @@ py::dict Recognize(const PyTrack& track, std::optional<double> threshold,
     throw py::value_error("lower_lip: expected 'printed' or 'physical', got '" + lower_lip + "'");
   if (angles != "whissell" && angles != "grid")
     throw py::value_error("angles: expected 'whissell' or 'grid', got '" + angles + "'");
-  syn::ProfileSet profiles(lower_lip == "physical" ? syn::LowerLipReading::kPhysical
-                                                   : syn::LowerLipReading::kAsPrinted);
-  syn::WordTable words;
-  for (const auto& path : profile_files) ThrowIfError(profiles.LoadText(TextOf(path), path.string()));
-  for (const auto& path : word_files) ThrowIfError(words.LoadText(TextOf(path), path.string()));
-  syn::RecognizerOptions options;
-  if (threshold) options.threshold = *threshold;
-  options.hysteresis_seconds = hysteresis;
-  options.wheel_blends = wheel_blends;
-  options.neutral_hypothesis = neutral_hypothesis;
-  options.angles = angles == "grid" ? syn::AngleSet::kGrid : syn::AngleSet::kWhissell;
-  const syn::Recognizer recognizer = ValueOrRaise(syn::Recognizer::Create(profiles, words, options));
+  cli::RecognizerArgs args;
+  for (const auto& path : profile_files) args.profile_files.push_back(path.string());
+  for (const auto& path : word_files) args.word_files.push_back(path.string());
+  args.threshold = threshold;
+  args.hysteresis = hysteresis;
+  args.angles = angles;
+  args.lower_lip = lower_lip;
+  args.no_wheel_blends = !wheel_blends;
+  args.no_neutral_hypothesis = !neutral_hypothesis;
+  const syn::Recognizer recognizer = ValueOrRaise(cli::MakeRecognizer(args));
   const FapTrack fap = ToFapTrack(track);
   // As `fba recognize`: the noise from the track, plus an analysed track's neutral reference.
   const syn::FapNoise noise = syn::EstimateFapNoise(fap, reference_frames);
