@@ -22,7 +22,6 @@ using detail::ToEigen;
 // or the nose tip where the base is not tracked.
 constexpr FeaturePointId kRigidPoints[] = {{3, 7}, {3, 8}, {3, 11}, {3, 12}, {9, 15}};
 constexpr FeaturePointId kRigidFallback{9, 3};
-constexpr int kUnidirectionalFaps[] = {3, 14, 41, 42, 47};
 // A value this large is not a face but a failed estimate; the frame then holds the last values.
 constexpr double kMaxPlausibleValue = 100000;
 // Frames of the fit's first pass, which measures the landmark noise.
@@ -466,9 +465,10 @@ Result<AnalysisResult> AnalyzeTrack(const PointTrack& track, const AnalysisOptio
       } else {
         estimate.valid = true;
         if (!estimate.converged) ++not_converged;
-        for (int fap : kUnidirectionalFaps) {
+        // A unidirectional FAP (Table C-1, e.g. open_jaw) has no negative values for a player.
+        for (int fap = kFirstLowLevelFap; fap <= kNumFaps; ++fap) {
           double& v = values[static_cast<size_t>(fap - 1)];
-          v = std::max(v, 0.0);
+          if (!Fap(fap).bidirectional) v = std::max(v, 0.0);
         }
         ApplyLimits(options.fap_limits, result.estimated, values, result.limited);
       }
