@@ -49,7 +49,7 @@ if(NOT pybind11_FOUND)
 endif()
 
 # NO_EXTRAS: no LTO (a slow serial link for nothing measurable here) and no stripping.
-pybind11_add_module(fba_python MODULE NO_EXTRAS module.cpp py_track.cpp py_recognize.cpp py_analyze.cpp
+pybind11_add_module(fba_python MODULE NO_EXTRAS module.cpp py_track.cpp py_body.cpp py_recognize.cpp py_analyze.cpp
                     ${PROJECT_SOURCE_DIR}/tools/profile_limits.cpp ${PROJECT_SOURCE_DIR}/tools/recognizer_build.cpp
                     ${PROJECT_SOURCE_DIR}/tools/landmark_analysis.cpp)
 set_target_properties(fba_python PROPERTIES OUTPUT_NAME fba LIBRARY_OUTPUT_DIRECTORY ${FBA_PYTHON_MODULE_DIR})

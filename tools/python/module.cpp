@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -21,7 +20,9 @@
 #include "fba/render/face_shapes.h"
 #include "fba/render/metrics.h"
 #include "fba/render/renderer.h"
+#include "codec/track_align.h"
 #include "synthesis/synthesize.h"
+#include "tools/python/py_body.h"
 #include "tools/python/py_track.h"
 
 namespace fba::python {
@@ -40,13 +41,9 @@ void WriteFap(const PyTrack& track, const std::filesystem::path& path) {
 }
 
 py::bytes Encode(const PyTrack& track, int quant, int intra_period, std::optional<int> max_error, bool start_codes,
-                 const std::string& ranges, bool mirror_pairs) {
-  static const std::map<std::string, codec::RangeChoice> kRanges = {
-      {"tight", codec::RangeChoice::kTight}, {"full", codec::RangeChoice::kFull},
-      {"defaults", codec::RangeChoice::kDefaults}};
-  const auto range = kRanges.find(ranges);
-  if (range == kRanges.end()) throw py::value_error("ranges: expected 'tight', 'full' or 'defaults', got '" + ranges + "'");
-  const FapTrack fap = ToFapTrack(track);
+                 const std::string& ranges, bool mirror_pairs, const std::optional<PyBodyTrack>& body, int bap_quant,
+                 const std::string& bqp_table) {
+  FapTrack fap = ToFapTrack(track);
   if (fap.frames.empty()) throw py::value_error("encode: the track has no frames");
   // The options `fba encode` sets for the same flags, so the bytes are the CLI's.
   codec::EncoderOptions options;
@@ -54,13 +51,23 @@ py::bytes Encode(const PyTrack& track, int quant, int intra_period, std::optiona
   options.intra_period = intra_period;
   options.max_error = max_error.value_or(0);
   options.plane_start_codes = start_codes;
-  options.ranges = range->second;
+  options.ranges = RangesArgument(ranges);
   options.mirror_pairs = mirror_pairs;
+  options.bap_quant = bap_quant;
+  options.bqp_table = BqpTableArgument(bqp_table);
   options.source_name = fap.name;
+  BapTrack bap;
+  if (body) {
+    // As `fba encode IN.fap --bap IN.bap`: the body at the face's rate, the shorter track held.
+    codec::AlignedTracks aligned = codec::AlignBodyToFace(fap, ToBapTrack(*body), fap.name, body->name);
+    Warn(aligned.warnings);
+    fap = std::move(aligned.face);
+    bap = std::move(aligned.body);
+  }
   std::optional<Result<codec::EncodedStream>> encoded;
   {
     py::gil_scoped_release unlocked;
-    encoded.emplace(codec::EncodeTrack(fap, options));
+    encoded.emplace(body ? codec::EncodeTracks(fap, bap, options) : codec::EncodeTrack(fap, options));
   }
   const codec::EncodedStream stream = ValueOrRaise(std::move(*encoded));
   Warn(stream.warnings);
@@ -281,6 +288,7 @@ Python warnings of category fba.FbaWarning.
   BindTrack(m);
   BindRecognize(m);
   BindAnalyze(m);
+  BindBody(m);
 
   m.def("read_fap", &ReadFap, py::arg("path"), py::kw_only(), py::arg("headerless_fps") = 25.0, R"doc(
 Reads a .fap file: the tolerant reader of `fba info` / `fba encode` (versions 2.0-2.2, comments,
@@ -296,9 +304,13 @@ track, atomically (a temporary file renamed into place). Raises OSError when it 
 
   m.def("encode", &Encode, py::arg("track"), py::arg("quant") = 1, py::arg("intra_period") = 1000,
         py::arg("max_error") = py::none(), py::arg("start_codes") = false, py::kw_only(),
-        py::arg("ranges") = "tight", py::arg("mirror_pairs") = false, R"doc(
+        py::arg("ranges") = "tight", py::arg("mirror_pairs") = false, py::arg("body") = py::none(),
+        py::arg("bap_quant") = 1, py::arg("bqp_table") = "reference", R"doc(
 Encodes a track as an MPEG-4 FAP bitstream (.fba): the same bytes as
-`fba encode IN.fap -o OUT.fba --quant Q --intra-period N [--max-error E] [--start-codes]`.
+`fba encode IN.fap -o OUT.fba --quant Q --intra-period N [--max-error E] [--start-codes]`;
+with body=BodyTrack, face + body planes in one stream, as `fba encode IN.fap --bap IN.bap
+--bap-quant B --bqp-table T` (a body at another rate is resampled to the face's, the shorter
+track holds its last frame, with a warning). encode_body() makes a body-only stream.
 
   quant         fap_quant 0..31 (0 = lossless); each value stays within floor(QP * quant / 2).
   intra_period  at most this many frames per intra period (mask changes also start one).
@@ -306,6 +318,7 @@ Encodes a track as an MPEG-4 FAP bitstream (.fba): the same bytes as
   start_codes   a plane start code before every intra plane (random access, resync).
   ranges        'tight' (smallest range codes per period), 'full' or 'defaults'.
   mirror_pairs  leave out right FAPs equal to their left twin (needs a decoder's L/R copy).
+  bap_quant     bap_quant 0..31 of the body planes; bqp_table 'reference' or 'standard'.
 
 Raises ValueError for a value no range code can represent or options out of range.
 )doc");
@@ -315,7 +328,8 @@ Raises ValueError for a value no range code can represent or options out of rang
 Decodes a whole FAP bitstream (bytes): the frames `fba decode` writes (the coded mask plus the
 FAPs the left/right copy filled). `resync` skips damaged planes to the next plane start code
 (with a warning); `lr_copy=False` turns off the reference decoder's left/right copy. Raises
-ValueError naming the bit offset of the first error.
+ValueError naming the bit offset of the first error. The body part of a face + body stream:
+decode_body().
 )doc");
 
   py::class_<PyDecoder>(m, "Decoder", R"doc(

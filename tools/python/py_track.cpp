@@ -16,21 +16,6 @@ std::string ShapeText(const py::array& a) {
   return out + (a.ndim() == 1 ? ",)" : ")");
 }
 
-py::array AsArray(const py::handle& data, int columns, const char* what) {
-  py::array a = py::array::ensure(data);
-  if (!a) {
-    PyErr_Clear();
-    throw py::value_error(std::string(what) + ": expected an array");
-  }
-  const bool ok = columns == 0 ? a.ndim() == 1 : a.ndim() == 2 && a.shape(1) == columns;
-  if (!ok) {
-    throw py::value_error(std::string(what) + ": expected shape " +
-                          (columns == 0 ? std::string("(frames,)") : "(frames, " + std::to_string(columns) + ")") +
-                          ", got " + ShapeText(a));
-  }
-  return a;
-}
-
 // Calls `take(index, value)` for every element as int64, refusing what does not fit [lo, hi];
 // floats are rounded to the nearest integer first.
 template <typename Take>
@@ -68,13 +53,26 @@ void ForEachInteger(const py::array& a, const char* what, int64_t lo, int64_t hi
   }
 }
 
+}  // namespace
+
+py::array AsArray(const py::handle& data, int columns, const char* what) {
+  py::array a = py::array::ensure(data);
+  if (!a) {
+    PyErr_Clear();
+    throw py::value_error(std::string(what) + ": expected an array");
+  }
+  const bool ok = columns == 0 ? a.ndim() == 1 : a.ndim() == 2 && a.shape(1) == columns;
+  if (!ok) {
+    throw py::value_error(std::string(what) + ": expected shape " +
+                          (columns == 0 ? std::string("(frames,)") : "(frames, " + std::to_string(columns) + ")") +
+                          ", got " + ShapeText(a));
+  }
+  return a;
+}
+
 void CheckFps(double fps) {
   if (!(fps > 0 && fps <= 1000)) throw py::value_error("fps: expected a frame rate in (0, 1000], got " + std::to_string(fps));
 }
-
-size_t Rows(const py::array& a) { return static_cast<size_t>(a.shape(0)); }
-
-}  // namespace
 
 py::array_t<int32_t> Int32Columns(const py::handle& data, int columns, const char* what) {
   const py::array a = AsArray(data, columns, what);

@@ -35,6 +35,12 @@ struct PyTrack {
 // frame numbers 0, 1, 2, ...
 PyTrack EmptyTrack(size_t frames);
 
+// `data` as an array of shape (frames, columns), or (frames,) for columns 0; ValueError otherwise.
+py::array AsArray(const py::handle& data, int columns, const char* what);
+inline size_t Rows(const py::array& a) { return static_cast<size_t>(a.shape(0)); }
+// ValueError unless 0 < fps <= 1000.
+void CheckFps(double fps);
+
 // Setters' conversion: any array-like of the given width (or 1-D of `frames`, for width 0) to
 // the stored dtype; floats are rounded to the nearest integer, values beyond int32 refused.
 py::array_t<int32_t> Int32Columns(const py::handle& data, int columns, const char* what);
