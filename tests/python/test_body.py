@@ -112,11 +112,13 @@ def test_bad_arguments_raise_value_error(tmp_path):
 
 
 def corpus_baps():
+    """Every corpus .bap as a test parameter (none without ../shared: the test is then skipped)."""
     folder = SHARED_DIR / "corpus" / "bap"
-    return sorted(folder.glob("*/*.bap")) if folder.is_dir() else []
+    paths = sorted(folder.glob("*/*.bap")) if folder.is_dir() else []
+    return [pytest.param(p, id=f"{p.parent.name}/{p.name}") for p in paths]
 
 
-@pytest.mark.parametrize("path", corpus_baps(), ids=lambda p: f"{p.parent.name}/{p.name}")
+@pytest.mark.parametrize("path", corpus_baps())
 def test_corpus_files_read_write_and_code_as_the_cli_does(tmp_path, path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the files' quirks, reported by both alike
