@@ -23,6 +23,7 @@
 #include "codec/track_align.h"
 #include "synthesis/synthesize.h"
 #include "tools/python/py_body.h"
+#include "tools/python/py_codec.h"
 #include "tools/python/py_track.h"
 
 namespace fba::python {
@@ -64,33 +65,11 @@ py::bytes Encode(const PyTrack& track, int quant, int intra_period, std::optiona
     fap = std::move(aligned.face);
     bap = std::move(aligned.body);
   }
-  std::optional<Result<codec::EncodedStream>> encoded;
-  {
-    py::gil_scoped_release unlocked;
-    encoded.emplace(body ? codec::EncodeTracks(fap, bap, options) : codec::EncodeTrack(fap, options));
-  }
-  const codec::EncodedStream stream = ValueOrRaise(std::move(*encoded));
-  Warn(stream.warnings);
-  return py::bytes(reinterpret_cast<const char*>(stream.bytes.data()), stream.bytes.size());
-}
-
-codec::DecoderOptions DecoderOptionsFor(bool resync, bool lr_copy) {
-  codec::DecoderOptions options;
-  options.source_name = "<bytes>";
-  options.resync = resync;
-  options.lr_copy = lr_copy;
-  return options;
+  return EncodeWithoutGil([&] { return body ? codec::EncodeTracks(fap, bap, options) : codec::EncodeTrack(fap, options); });
 }
 
 PyTrack Decode(const py::bytes& data, bool resync, bool lr_copy) {
-  const std::string_view bytes = data;
-  codec::DecodeResult result;
-  {
-    py::gil_scoped_release unlocked;
-    result = codec::DecodeStream(bytes, DecoderOptionsFor(resync, lr_copy));
-  }
-  Warn(result.warnings);
-  ThrowIfError(result.error);
+  const codec::DecodeResult result = DecodeWithoutGil(std::string_view(data), DecoderOptionsFor(resync, lr_copy));
   return FromFapTrack(result.track);
 }
 

@@ -8,12 +8,11 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <optional>
 
-#include "codec/decoder.h"
 #include "fba/bap_file.h"
 #include "fba/file_io.h"
+#include "tools/python/py_codec.h"
 #include "tools/python/py_track.h"
 
 namespace fba::python {
@@ -82,50 +81,19 @@ py::bytes EncodeBody(const PyBodyTrack& track, int quant, int intra_period, bool
   options.ranges = RangesArgument(ranges);
   options.skip_static = skip_static;
   options.source_name = body.name;
-  std::optional<Result<codec::EncodedStream>> encoded;
-  {
-    py::gil_scoped_release unlocked;
-    encoded.emplace(codec::EncodeBodyTrack(body, options));
-  }
-  const codec::EncodedStream stream = ValueOrRaise(std::move(*encoded));
-  Warn(stream.warnings);
-  return py::bytes(reinterpret_cast<const char*>(stream.bytes.data()), stream.bytes.size());
+  return EncodeWithoutGil([&] { return codec::EncodeBodyTrack(body, options); });
 }
 
 PyBodyTrack DecodeBody(const py::bytes& data, const std::string& bqp_table, const std::string& angle_unit, bool resync) {
-  codec::DecoderOptions options;
-  options.source_name = "<bytes>";
-  options.resync = resync;
+  codec::DecoderOptions options = DecoderOptionsFor(resync, /*lr_copy=*/true);
   options.bqp_table = BqpTableArgument(bqp_table);
   const BapAngleUnit unit = AngleUnitArgument(angle_unit);
-  const std::string_view bytes = data;
-  codec::DecodeResult result;
-  {
-    py::gil_scoped_release unlocked;
-    result = codec::DecodeStream(bytes, options);
-  }
-  Warn(result.warnings);
-  ThrowIfError(result.error);
+  codec::DecodeResult result = DecodeWithoutGil(std::string_view(data), options);
   result.body_track.angle_unit = unit;
   return FromBapTrack(result.body_track);
 }
 
 }  // namespace
-
-BqpTable BqpTableArgument(const std::string& name) {
-  const auto table = BqpTableByName(name);
-  if (!table) throw py::value_error("bqp_table: expected 'reference' or 'standard', got '" + name + "'");
-  return *table;
-}
-
-codec::RangeChoice RangesArgument(const std::string& name) {
-  static const std::map<std::string, codec::RangeChoice> kRanges = {
-      {"tight", codec::RangeChoice::kTight}, {"full", codec::RangeChoice::kFull},
-      {"defaults", codec::RangeChoice::kDefaults}};
-  const auto range = kRanges.find(name);
-  if (range == kRanges.end()) throw py::value_error("ranges: expected 'tight', 'full' or 'defaults', got '" + name + "'");
-  return range->second;
-}
 
 PyBodyTrack FromBapTrack(const BapTrack& track) {
   PyBodyTrack t = EmptyBodyTrack(track.frames.size());

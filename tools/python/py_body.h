@@ -7,8 +7,6 @@
 
 #include <string>
 
-#include "codec/encoder.h"
-#include "fba/bap_table.h"
 #include "fba/bap_track.h"
 
 namespace fba::python {
@@ -30,10 +28,6 @@ PyBodyTrack FromBapTrack(const BapTrack& track);
 // Checks that every array has the same number of frames (ValueError otherwise); values outside
 // a frame's mask are dropped (a BapFrame holds 0 there).
 BapTrack ToBapTrack(const PyBodyTrack& track);
-
-// The encoder's and decoder's string arguments; ValueError for any other name.
-BqpTable BqpTableArgument(const std::string& name);               // "reference", "standard"
-codec::RangeChoice RangesArgument(const std::string& name);       // "tight", "full", "defaults"
 
 void BindBody(py::module_& m);  // fba.BodyTrack, read_bap, write_bap, encode_body, decode_body
 
