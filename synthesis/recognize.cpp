@@ -289,7 +289,7 @@ FrameRecognition Recognizer::Recognize(const FapFrame& frame, const FapNoise* no
   if (out.belief[top] >= options_.threshold) out.label = out.top;
   if (noise) {
     out.neutral = NeutralDegree(compiled_[static_cast<size_t>(out.candidate)], frame, *noise);
-    if (out.neutral >= out.belief[top]) out.label = kNone;
+    if (out.neutral_won()) out.label = kNone;
   }
   return out;
 }

@@ -133,6 +133,10 @@ struct FrameRecognition {
   // The neutral hypothesis' degree on the best candidate's measured FAPs whose noise is known
   // (-1: not tested). label is kNone when it reaches top's belief.
   double neutral = -1;
+
+  // Whether the neutral hypothesis called the frame "none": it explains the frame at least as
+  // well as top's best profile (then none at every threshold).
+  bool neutral_won() const { return top != 0 && neutral >= belief[static_cast<size_t>(top)]; }
 };
 
 // A run of frames with one label, after hysteresis.

@@ -298,8 +298,7 @@ Status RunItems(ClosedLoop& loop, const syn::Recognizer& recognizer, const std::
         ++loop.recognised_frames;
         // For the threshold table: the top belief, or 0 where the neutral hypothesis called the
         // frame none (it is none at every threshold).
-        const bool neutral_won = r.top && r.neutral >= r.belief[static_cast<size_t>(r.top)];
-        const double top_belief = r.top && !neutral_won ? r.belief[static_cast<size_t>(r.top)] : 0.0;
+        const double top_belief = r.top && !r.neutral_won() ? r.belief[static_cast<size_t>(r.top)] : 0.0;
         if (phase == Phase::kNeutral) {
           ++tally.neutral;
           tally.neutral_none += r.label == syn::kNone;

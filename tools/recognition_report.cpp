@@ -37,7 +37,7 @@ std::string NeutralHypothesisLine(const syn::TrackRecognition& recognition, cons
       known.push_back(recognition.noise->stddev[static_cast<size_t>(fap - 1)]);
   size_t called_none = 0;
   for (const syn::FrameRecognition& f : recognition.frames)
-    called_none += f.top && f.label == syn::kNone && f.neutral >= f.belief[static_cast<size_t>(f.top)];
+    called_none += f.neutral_won();
   if (known.empty()) return "neutral hypothesis: no FAP's noise could be estimated (too few frames), not tested\n";
   std::sort(known.begin(), known.end());
   return "neutral hypothesis: noise estimated from the track on " + std::to_string(known.size()) +
@@ -102,9 +102,9 @@ std::string RecognitionSummary(const std::string& source, const FapTrack& track,
              " recognised: " + std::string(syn::LabelName(counts.recognised_majority)) + " (" +
              std::to_string(counts.frames[static_cast<size_t>(counts.recognised_majority)]) + ")";
     out += "\n";
-  }
-  else
+  } else {
     out += "majority label: none (every frame is neutral)\n";
+  }
 
   out += "segments:\n";
   char line[256];
