@@ -51,7 +51,7 @@ def test_encode_body_gives_the_cli_bytes(tmp_path, flags, options):
     assert fba.encode_body(fba.read_bap(bap), **options) == out.read_bytes()
 
 
-def test_encode_body_round_trip_is_within_the_quantiser(tmp_path):
+def test_encode_body_at_quant_0_round_trips_exactly(tmp_path):
     track = fba.decode_body((VECTORS / "body_quant_0.fba").read_bytes())
     back = fba.decode_body(fba.encode_body(track, quant=0))
     assert np.array_equal(back.mask, track.mask)
